@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+from cyclimb.io import json_schema
+
 
 class ConfigError(ValueError):
     """A configuration value the pipeline cannot use; the message is one line."""
@@ -82,9 +84,7 @@ def show(value) -> str:
 
 def validate(config: Mapping, schema: Mapping) -> None:
     """JSON-schema validation; the first error (in key order) raises one line naming the key."""
-    import jsonschema
-
-    validator = jsonschema.Draft202012Validator(schema)
+    validator = json_schema.draft202012(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: [str(p) for p in e.path])
     if errors:
         err = errors[0]

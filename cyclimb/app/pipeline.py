@@ -2,6 +2,8 @@
 
 Run as ``python -m cyclimb.app.pipeline <step> ...``; every value comes on the command line
 from the rule's ``params`` (so Snakemake reruns a step exactly when its values change).
+Each step imports its study where it runs, so a step's process loads only what it uses
+(importing every study and the report took 2.4 s of each job's start).
 """
 
 from __future__ import annotations
@@ -27,15 +29,6 @@ from cyclimb.model.params import (
     thesis_rider,
 )
 from cyclimb.model.solver import reachable_saddle
-from cyclimb.report import build
-from cyclimb.studies import (
-    constant_power,
-    measured,
-    published_study,
-    sensitivity,
-    sweeps,
-    uncertainty,
-)
 
 
 def _floats(text):
@@ -49,6 +42,7 @@ def step_sweep(args) -> None:
     default reading is computed at the nearest reachable height (column
     ``saddle_computed_pct``, :func:`cyclimb.studies.sweeps.substitutes`).
     """
+    from cyclimb.studies import sweeps
     kw = dict(mu=[args.friction], n_angles=args.angles, substitute=args.substitute)
     prof = sweeps.sweep(args.model, rpm=_floats(args.profile_rpm),
                         accel=_floats(args.profile_accel),
@@ -65,7 +59,7 @@ def step_sweep(args) -> None:
 def step_readings(args) -> None:
     """Sweep tables of one model under its default and every other reading of the options
     (:mod:`cyclimb.studies.reading_sweeps`), for the claims' reading sensitivity."""
-    from cyclimb.studies import reading_sweeps
+    from cyclimb.studies import reading_sweeps, sweeps
 
     grid = sweeps.grid(start=args.cadence_start, stop=args.cadence_stop,
                        step=args.cadence_step)
@@ -82,6 +76,7 @@ def step_readings(args) -> None:
 
 
 def step_friction(args) -> None:
+    from cyclimb.studies import sweeps
     io.write_csv(sweeps.friction_table(mu=_floats(args.friction), accel=_floats(args.accel)),
                  args.out)
 
@@ -145,6 +140,7 @@ def step_model_averages(args) -> None:
     Long format: model, saddle_definition, saddle_pct, joint, mean_abs_moment_Nm, reachable.
     Both models, both saddle-height definitions; unreachable heights are kept, flagged.
     """
+    from cyclimb.studies import sweeps
     frames = []
     for model in ("printed", "consistent"):
         for sd in OPTION_CHOICES["saddle_definition"]:
@@ -194,6 +190,7 @@ def step_index(args) -> None:
 
 def step_saddle_scan(args) -> None:
     """Averages at saddle heights off the sweep grid (the 40 % and "below 50 %" claims)."""
+    from cyclimb.studies import sweeps
     df = sweeps.sweep(args.model, rpm=[args.rpm], accel=[0.0], saddle_pct=_floats(args.saddle),
                       n_angles=args.angles)
     io.write_csv(sweeps.averages(df), args.out)
@@ -217,6 +214,7 @@ def step_segments(args) -> None:
 def step_constant_power(args) -> None:
     """Averages at constant mean crank power against cadence, and their minima (section 4.5
     against Redfield & Hull 1986): :func:`cyclimb.studies.constant_power.constant_power_study`."""
+    from cyclimb.studies import constant_power
     lo, hi, step = _floats(args.rpm)
     rpm = np.arange(lo, hi + step / 2, step)
     curves, minima = constant_power.constant_power_study(
@@ -228,6 +226,7 @@ def step_constant_power(args) -> None:
 
 def step_measured(args) -> None:
     """The consistent model under the thesis load and each measured pedal load."""
+    from cyclimb.studies import measured
     prof, peaks, status = measured.measured_study(
         args.mirror, saddle_pct=np.asarray(_floats(args.saddle)),
         kautz_cadence_rpm=args.kautz_cadence, kautz_cadence_source=args.kautz_cadence_source)
@@ -242,6 +241,7 @@ PUBLISHED_TABLES = ("model_values", "cadence_map", "bands", "work", "loads", "re
 def step_published(args) -> None:
     """The model's values for data/published_values.csv and the optimum cadence against power
     (:func:`cyclimb.studies.published_study.run`)."""
+    from cyclimb.studies import published_study
     tables = published_study.run(args.model, json.loads(args.settings),
                                  published_csv=args.published, mirror=args.mirror,
                                  n_angles=args.n_angles)
@@ -251,6 +251,7 @@ def step_published(args) -> None:
 
 def step_uq_chunk(args) -> None:
     """One chunk of Monte Carlo samples (:func:`cyclimb.studies.uncertainty.run`)."""
+    from cyclimb.studies import uncertainty
     cfg = json.loads(args.settings)
     mc = cfg["monte_carlo"]
     start, stop = uncertainty.chunk_bounds(mc["n_samples"], mc["n_chunks"], args.chunk)
@@ -264,6 +265,7 @@ def step_uq_chunk(args) -> None:
 
 def step_uq_merge(args) -> None:
     """Merge the chunks; write the claims and distributions tables (and the samples)."""
+    from cyclimb.studies import uncertainty
     arr = uncertainty.merge(np.load(f, allow_pickle=False) for f in args.chunks)
     if args.samples:
         Path(args.samples).parent.mkdir(parents=True, exist_ok=True)
@@ -274,6 +276,7 @@ def step_uq_merge(args) -> None:
 
 def step_uq_sobol(args) -> None:
     """Sobol indices of the averages and optima (:func:`cyclimb.studies.sensitivity.sobol`)."""
+    from cyclimb.studies import sensitivity, uncertainty
     cfg = json.loads(args.settings)
     s = cfg["sensitivity"]
     res = sensitivity.sobol(uncertainty.read_inputs(cfg["inputs"]),
@@ -287,6 +290,7 @@ def step_uq_sobol(args) -> None:
 
 def step_report(args) -> None:
     """The HTML and PDF report (:func:`cyclimb.report.build.build`)."""
+    from cyclimb.report import build
     made = build.build(args.root, src=args.src, out=args.out, html=not args.no_html,
                        pdf=not args.no_pdf, strict=not args.lenient)
     for kind, path in made.items():

@@ -26,10 +26,10 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-import jsonschema
 import numpy as np
 import pandas as pd
 
+from cyclimb.io import json_schema
 from cyclimb.io.files import data_dir
 
 
@@ -156,7 +156,7 @@ def validate_frame(frame: pd.DataFrame, *, schema: dict | None = None) -> None:
     for record in records:
         for field in NUMERIC_FIELDS:
             record[field] = _as_number(record[field])
-    validator = jsonschema.Draft202012Validator(schema)
+    validator = json_schema.draft202012(schema)
     errors = sorted(validator.iter_errors(records), key=lambda e: list(e.absolute_path))
     if errors:
         err = errors[0]

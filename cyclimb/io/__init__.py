@@ -4,8 +4,10 @@
   sha256, write-then-rename (:func:`atomic_path`) and tidy CSV output.
 - :mod:`cyclimb.io.external`: the measured pedalling data, fetched from their pinned
   public addresses (or a local mirror) with sha256 checks.
+- :mod:`cyclimb.io.json_schema`: JSON-schema validators (config, reference curves),
+  loaded without jsonschema's slow optional "iri" checker.
 
-May import: the standard library, numpy and pandas. No other ``cyclimb`` layer.
+May import: the standard library, numpy, pandas and jsonschema. No other ``cyclimb`` layer.
 """
 
 from .files import (

@@ -70,10 +70,31 @@ class PeriodicSignal:
             if not np.allclose(self.theta, np.arange(n) * TWO_PI / n, rtol=0, atol=1e-9):
                 raise ValueError("method='fourier' needs evenly spaced samples from 0; "
                                  "use method='spline'")
+        # Studies evaluate one signal at the same crank angles thousands of times (every
+        # power and cadence of the published-values study); the values are kept per
+        # (angles, derivative order), see `__call__`.
+        object.__setattr__(self, "_memo", {})
+
+    #: Evaluations kept per signal (each a few crank-angle grids and derivative orders).
+    MEMO_SIZE = 16
 
     def __call__(self, theta, nu: int = 0):
-        """Value (``nu=0``) or ``nu``-th derivative with respect to crank angle at ``theta``."""
+        """Value (``nu=0``) or ``nu``-th derivative with respect to crank angle at ``theta``.
+
+        The result is a new array; the last `MEMO_SIZE` evaluations are remembered by the
+        angles' bytes, so calling again at the same angles costs a copy (the value is the
+        same bit for bit: it is the same computation's result).
+        """
         theta = np.asarray(theta, dtype=float)
+        key = (int(nu), theta.shape, theta.tobytes())
+        memo = self._memo
+        if key not in memo:
+            if len(memo) >= self.MEMO_SIZE:
+                memo.pop(next(iter(memo)))
+            memo[key] = self._evaluate(theta, nu)
+        return memo[key].copy()
+
+    def _evaluate(self, theta, nu):
         if self.method == "spline":
             t0 = self.theta[0]  # the closing node is the first one a period later
             spl = CubicSpline(np.append(self.theta, t0 + TWO_PI), np.append(self.values,
@@ -86,8 +107,11 @@ class PeriodicSignal:
         w[0] = 1.0
         if n % 2 == 0:
             w[-1] = 1.0  # Nyquist term: c_{N/2} cos(N theta / 2), counted once
-        terms = (w * c * (1j * m) ** nu) * np.exp(1j * m * theta[..., None])
-        return np.real(terms.sum(axis=-1))
+        # Each distinct angle once (a (cadences, angles) grid repeats the same angles per
+        # cadence); per angle the arithmetic is unchanged, so are the values.
+        uniq, inverse = np.unique(theta, return_inverse=True)
+        terms = (w * c * (1j * m) ** nu) * np.exp(1j * m * uniq[:, None])
+        return np.real(terms.sum(axis=-1))[inverse].reshape(theta.shape)
 
 
 def periodic_signal(crank_angle_deg, values, *, method="fourier") -> PeriodicSignal:

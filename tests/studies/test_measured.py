@@ -43,6 +43,21 @@ def test_fourier_derivative_is_exact_for_a_trig_polynomial():
     np.testing.assert_allclose(s(th, 1), exact, atol=1e-12)
 
 
+@pytest.mark.parametrize("method", ["fourier", "spline"])
+def test_grid_evaluation_and_memo_equal_elementwise_evaluation(method):
+    """A (cadences, angles) grid, evaluated at once, again (remembered) and after the caller
+    changed the first result, equals the angles evaluated one by one, bit for bit."""
+    _, _, s = _signal(method)
+    th = np.broadcast_to(np.linspace(0.0, 2 * np.pi, 72, endpoint=False), (5, 72)).copy()
+    th[3] += 0.1  # one row at other angles
+    one_by_one = np.array([[s(np.array([t]), 1)[0] for t in row] for row in th])
+    first = s(th, 1)
+    np.testing.assert_array_equal(first, one_by_one)
+    first[:] = 0.0  # a caller writing into its result must not change the next one
+    np.testing.assert_array_equal(s(th, 1), one_by_one)
+    assert not np.array_equal(s(th, 0), s(th, 1))  # the derivative order is in the key
+
+
 def test_mismatched_cycle_ends_raise():
     with pytest.raises(ValueError, match="differ"):
         me.periodic_signal([0, 120, 240, 360], [1.0, 2.0, 3.0, 1.5])
