@@ -314,6 +314,7 @@ def write_animation(state, path, *, n_frames=36, dpi=80, fps=12):
     from cyclimb.figures.linkage import (
         JOINTS,
         explorer_figure,
+        move_stick_figure,
         plot_moments,
         plot_stick_figure,
     )
@@ -331,30 +332,56 @@ def write_animation(state, path, *, n_frames=36, dpi=80, fps=12):
     except reach.SaddleHeightUnreachable as err:
         message = str(err)
     fig, axes = explorer_figure()
+    # Lines of the last fully drawn frame (stick figure; each joint's curve and dot), moved
+    # in place while the linkage stays closed: clearing and redrawing the axes for every
+    # frame made new ticks each time and took most of the animation's time.
+    live = {}
 
-    def frame(i):
+    def title(deg):
+        axes[0].set_title(f"{state.model} model: {deg:.0f} deg", fontsize="small")
+
+    def redraw(i, deg, closed):
         for ax in axes:
             ax.clear()
+        plot_stick_figure(axes[0], pts[i] if closed else None, limb_length_m=view.limb_length_m,
+                          crank_radius_m=0.17,
+                          message=f"the linkage (eq. 3.17) cannot close at {deg:.0f} deg "
+                                  f"under the {state.model} model's options")
+        title(deg)
+        live.clear()
+        if closed:
+            live["stick"] = list(axes[0].lines)
+        for ax, joint in zip(axes[1:], JOINTS, strict=True):
+            plot_moments(ax, result, joint, components=False, upto=i)
+            if joint != "hip":
+                ax.set_xlabel("")
+            (dot,) = ax.plot(deg, np.ravel(getattr(result, joint).total)[i], "o", color="C3",
+                             ms=4)
+            live[joint] = (ax.lines[0], dot)
+        axes[1].set_title(f"{state.rpm:g} rpm, {state.accel:g} m/s^2, saddle "
+                          f"{state.saddle_pct:g} %", fontsize="small")
+
+    def frame(i):
         if message is not None:
+            for ax in axes:
+                ax.clear()
             not_reachable_panel(axes[0], message)
             for ax in axes[1:]:
                 ax.set_axis_off()
             return []
         deg = np.degrees(q1[i])
         closed = bool(np.all(np.isfinite(pts[i])))
-        plot_stick_figure(axes[0], pts[i] if closed else None, limb_length_m=view.limb_length_m,
-                          crank_radius_m=0.17,
-                          message=f"the linkage (eq. 3.17) cannot close at {deg:.0f} deg "
-                                  f"under the {state.model} model's options")
-        axes[0].set_title(f"{state.model} model: {deg:.0f} deg", fontsize="small")
-        for ax, joint in zip(axes[1:], JOINTS, strict=True):
-            plot_moments(ax, result, joint, components=False, upto=i)
-            if joint != "hip":
-                ax.set_xlabel("")
-            ax.plot(np.degrees(q1[i]), np.ravel(getattr(result, joint).total)[i], "o",
-                    color="C3", ms=4)
-        axes[1].set_title(f"{state.rpm:g} rpm, {state.accel:g} m/s^2, saddle "
-                          f"{state.saddle_pct:g} %", fontsize="small")
+        if not (closed and "stick" in live):
+            redraw(i, deg, closed)
+            return []
+        move_stick_figure(live["stick"], pts[i])
+        title(deg)
+        x = np.degrees(q1[: i + 1])
+        for joint in JOINTS:
+            curve, dot = live[joint]
+            total = np.ravel(getattr(result, joint).total)
+            curve.set_data(x, total[: i + 1])
+            dot.set_data([deg], [total[i]])
         return []
 
     anim = FuncAnimation(fig, frame, frames=1 if message else n_frames, blit=False,

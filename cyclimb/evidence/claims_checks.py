@@ -48,6 +48,8 @@ class Tables:
     responses: pd.DataFrame | None = None
     segments: pd.DataFrame | None = None
     substituted: set = field(default_factory=set, repr=False)
+    #: Rows already looked up by `_rows`: (table id, condition) -> (table, rows, pairs).
+    row_memo: dict = field(default_factory=dict, repr=False)
 
 
 @dataclass(frozen=True)
@@ -112,19 +114,30 @@ def _conditions(args, *, drop=()):
 
 def _rows(t, df, cond):
     """Rows of ``df`` at ``cond`` (friction 0); records on ``t`` every thesis saddle height
-    those rows were computed at another height (column ``saddle_computed_pct``)."""
-    m = np.ones(len(df), bool)
-    for k, v in cond.items():
-        m &= np.isclose(df[k].to_numpy(float), v)
-    if "friction_coeff" in df:
-        m &= df["friction_coeff"].to_numpy(float) == 0.0
-    rows = df[m]
-    if "saddle_computed_pct" in rows and len(rows):
-        pairs = rows[["saddle_pct", "saddle_computed_pct"]].drop_duplicates()
-        for thesis, computed in pairs.itertuples(index=False):
-            if not np.isclose(thesis, computed):
-                t.substituted.add((float(thesis), float(computed)))
-    return rows
+    those rows were computed at another height (column ``saddle_computed_pct``).
+
+    The claims look up the same few thousand conditions several times each; the rows (a
+    read-only result: no check writes into them) and their substituted heights are kept in
+    ``t.row_memo`` and replayed.
+    """
+    key = (id(df), tuple(cond.items()))
+    hit = t.row_memo.get(key)
+    if hit is None or hit[0] is not df:  # the table itself is kept, so its id is not reused
+        m = np.ones(len(df), bool)
+        for k, v in cond.items():
+            m &= np.isclose(df[k].to_numpy(float), v)
+        if "friction_coeff" in df:
+            m &= df["friction_coeff"].to_numpy(float) == 0.0
+        rows = df[m]
+        pairs = set()
+        if "saddle_computed_pct" in rows and len(rows):
+            thesis = rows["saddle_pct"].to_numpy(float)
+            computed = rows["saddle_computed_pct"].to_numpy(float)
+            off = ~np.isclose(thesis, computed)
+            pairs = set(zip(thesis[off].tolist(), computed[off].tolist(), strict=True))
+        hit = t.row_memo[key] = (df, rows, frozenset(pairs))
+    t.substituted.update(hit[2])
+    return hit[1]
 
 
 def _profile(t, cond):

@@ -139,12 +139,17 @@ def draw_explorer(axes, view, artists=None):
     return [list(ax.lines) for ax in axes] if ok else None
 
 
-def _refresh(axes, view, artists):
-    stick = artists[0]
+def move_stick_figure(lines, points):
+    """Move a stick figure drawn by `plot_stick_figure` (with the crank circle; ``lines`` are
+    its axes' lines in drawing order) to ``points`` (O, P, A, K, Hp; (5, 2) [m]), in place."""
     for k, (_, i, j, _c) in enumerate(SEGMENTS):
-        stick[k + 1].set_data(view.points[[i, j], 0], view.points[[i, j], 1])
-    stick[5].set_data(view.points[1:4, 0], view.points[1:4, 1])
-    stick[7].set_data([view.points[4, 0]], [view.points[4, 1]])
+        lines[k + 1].set_data(points[[i, j], 0], points[[i, j], 1])
+    lines[5].set_data(points[1:4, 0], points[1:4, 1])
+    lines[7].set_data([points[4, 0]], [points[4, 1]])
+
+
+def _refresh(axes, view, artists):
+    move_stick_figure(artists[0], view.points)
     _limits(axes[0], view.limb_length_m)
     res = view.result
     for ax, lines, joint in zip(axes[1:], artists[1:], JOINTS, strict=True):
