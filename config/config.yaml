@@ -15,6 +15,9 @@ figures:
   accel_m_s2: 0
   # Not stated anywhere (E-MU): friction neglected unless swept.
   friction_coeff: 0
+  # Files per figure: PNG (300 dpi; the report shows these). config/full.yaml adds a PDF
+  # vector copy of every figure, which about doubles the figures' drawing time.
+  formats: [png]
 
 sweep:
   # Figs 4.1-4.5, 4.11-4.15, 4.21-4.25 (10 50 80 110 130 rpm), 4.37-4.64 (64 rpm).

@@ -30,6 +30,7 @@ accel_m_s2 = 0.0  # bicycle acceleration where the thesis states none [m/s^2]
 friction_coeff = 0.0  # not given in the thesis
 only = ""  # comma-separated figure ids to draw (a reduced run); empty draws them all
 compare_models = "printed,consistent"  # models whose figures share axis limits
+formats = "png"  # figure files to write: png, or png,pdf for vector copies too
 
 # %%
 import matplotlib.pyplot as plt
@@ -55,11 +56,12 @@ fig, status = chapter4.draw(first, model, tables, defaults)
 print(f"Figure {first.thesis_number}: {first.caption} [{status}]")
 
 # %% [markdown]
-# All figures of this family, saved as PNG and PDF, with their status for the index. Each
+# All figures of this family, saved as PNG (and PDF if `formats` asks), with their status
+# for the index. Each
 # figure gets the axis limits that hold both models' curves, so the two can be compared.
 
 # %%
 status = chapter4.make_family(family, model, tables, defaults, fig_dir, only=only,
-                              others=others)
+                              others=others, formats=formats.split(","))
 io.write_csv(status, status_csv)
 status.value_counts("status")

@@ -23,7 +23,8 @@ responses_csv: str = "../data/subject_responses.csv"  # tidy transcription of Ta
 responses_sha256: str = "../data/subject_responses.sha256"  # its sha256, checked on loading
 summary_rows_csv: str = "../data/table_summary_rows.csv"  # the printed "mean ± SD" rows
 out_dir: str = "../results/stats"  # CSV tables are written here
-fig_dir: str = "../figures/subjects"  # fig3_01.png / .pdf
+fig_dir: str = "../figures/subjects"  # fig3_01.png (and .pdf)
+formats: str = "png"  # figure files to write: png, or png,pdf for vector copies too
 model_averages_csv: str = ""  # model mean abs moment per saddle height; empty skips agreement
 
 # %%
@@ -118,4 +119,4 @@ else:
 # %%
 fig, axes = plt.subplots(1, 3, figsize=(FULL_WIDTH_IN, 2.6), sharey=True, layout="constrained")
 plot_subject_responses(axes, responses)
-save_figure(fig, "fig3_01", figs)
+save_figure(fig, "fig3_01", figs, formats=formats.split(","))

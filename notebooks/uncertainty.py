@@ -21,7 +21,8 @@
 
 # %% tags=["parameters"]
 uq_dir: str = "../results/uncertainty"  # <model>/{claims,distributions,sobol}.csv, samples.npy
-fig_dir: str = "../figures/uncertainty"  # fig7_01 ... fig7_04 (.png, .pdf)
+fig_dir: str = "../figures/uncertainty"  # fig7_01 ... fig7_04 (.png, and .pdf if asked)
+formats: str = "png"  # figure files to write: png, or png,pdf for vector copies too
 models: str = "consistent,printed"  # comma-separated models that were run
 saddle_pct: str = "72,75,80,85,90,95,100"  # section 4.6 saddle heights [%]
 sweeps_dir: str = "../results/sweeps"  # <model>/averages.csv: the Table 4.1 rider's averages
@@ -64,7 +65,7 @@ claims.drop(columns="statement")
 # %%
 fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.8))
 fu.plot_claim_probabilities(ax, claims)
-save_figure(fig, "fig7_01", figs)
+save_figure(fig, "fig7_01", figs, formats=formats.split(","))
 
 # %% [markdown]
 # ## Distributions of the averages and optima
@@ -87,7 +88,7 @@ for ax, joint in zip(axes, ("knee", "hip"), strict=True):
 axes[0].set_ylabel("Density")
 fig.legend(*axes[0].get_legend_handles_labels(), loc="outside right upper", fontsize=6,
            title="dashed: Table 4.1 rider", title_fontsize=6)
-save_figure(fig, "fig7_02", figs)
+save_figure(fig, "fig7_02", figs, formats=formats.split(","))
 
 # %% [markdown]
 # ## Sobol indices (Saltelli design, SALib)
@@ -108,7 +109,7 @@ for (i, m), (j, o) in ((a, b) for a in enumerate(model_list) for b in enumerate(
     ax.set_title(f"{model_name(m)}: {ax.get_title()}", fontsize=7)
 fig.legend(*axes[0, 0].get_legend_handles_labels(), loc="outside lower center", ncol=2,
            fontsize=6)
-save_figure(fig, "fig7_03", figs)
+save_figure(fig, "fig7_03", figs, formats=formats.split(","))
 
 # %% [markdown]
 # **Figure 7.4.** Saddle height of the least and greatest knee average at 64 rpm.
@@ -118,4 +119,4 @@ fig, axes = plt.subplots(1, len(model_list), squeeze=False, layout="constrained"
                          figsize=(FULL_WIDTH_IN, 2.2))
 for ax, m in zip(axes[0], model_list, strict=True):
     fu.plot_saddle_optima(ax, samples[m], saddle_pct=saddles, label=m)
-save_figure(fig, "fig7_04", figs)
+save_figure(fig, "fig7_04", figs, formats=formats.split(","))

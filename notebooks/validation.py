@@ -31,6 +31,7 @@ model = "consistent"  # "printed" or "consistent"
 profiles_csv = "../results/sweeps/consistent/profiles.csv"  # per-angle sweep table
 out_dir = "../results/validation/consistent"  # CSV tables and the validation plots
 fig_dir = "../figures/consistent"  # registered figures fig4_66 ... fig4_71b
+formats = "png"  # their files: png, or png,pdf for vector copies too
 status_csv = "../results/figstatus/consistent/validation.csv"  # figure,status for the index
 reach_csv = "../results/sweeps/reach.csv"  # reachable saddle heights per model and reading
 saddle_pct = 100.0  # Figs 4.66-4.68: not stated (pipeline default); 4.69-4.71: 100 %
@@ -105,7 +106,7 @@ fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", nco
            fontsize="x-small")
 fig_status = []
 if "fig8_01" in drawn:
-    save_figure(fig, "fig8_01", figs)
+    save_figure(fig, "fig8_01", figs, formats=formats.split(","))
     fig_status.append({"figure": "fig8_01", "status": "ok"})
 plt.close(fig)
 
@@ -133,7 +134,7 @@ for fid in drawn:
                                             saddle_pct=saddle_pct, accel_m_s2=accel_m_s2,
                                             friction_coeff=friction_coeff, ref_status=ref_status,
                                             reachable=reachable)
-    save_figure(fig, fid, figs)
+    save_figure(fig, fid, figs, formats=formats.split(","))
     plt.close(fig)
     fig_status.append({"figure": fid, "status": status})
 io.write_csv(pd.DataFrame(fig_status), status_csv)

@@ -151,6 +151,9 @@ def _check_figures(config, figure_ids) -> None:
             fail("figures.accel_m_s2", fig["accel_m_s2"],
                   f"the figures are drawn from the sweep: choose one of sweep.{other} "
                   f"{show(sweep[other])}")
+    if "formats" in fig and "png" not in fig["formats"]:
+        fail("figures.formats", fig["formats"], "must include png: the report shows the PNG "
+             "files (add pdf or svg for vector copies)")
     known = set(figure_ids)
     for i, fid in enumerate(fig.get("only") or []):
         if known and fid not in known:

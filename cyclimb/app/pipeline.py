@@ -169,7 +169,8 @@ def step_overlay(args) -> None:
     plt.style.use("cyclimb.figures.paper")
     tables = {m: chapter4.load_tables(args.sweeps_dir, m) for m in args.models.split(",")}
     defaults = chapter4.Defaults(args.saddle, args.accel, args.friction)
-    status = overlay.make_overlays(args.family, tables, defaults, args.out_dir, only=args.only)
+    status = overlay.make_overlays(args.family, tables, defaults, args.out_dir, only=args.only,
+                                   formats=args.formats.split(","))
     io.write_csv(status, args.status)
 
 
@@ -358,6 +359,8 @@ def main(argv=None) -> int:
     s.add_argument("--friction", type=float, default=0.0)
     s.add_argument("--only", default="")
     s.add_argument("--out-dir", required=True)
+    s.add_argument("--formats", default="png",
+                   help="comma-separated figure file formats (png, pdf, svg)")
     s.add_argument("--status", required=True)
     s.set_defaults(func=step_overlay)
     s = sub.add_parser("saddle-scan")

@@ -86,7 +86,7 @@ def run(args) -> None:
                              layout="constrained")
     report_figures.plot_headline(np.atleast_1d(axes), rows, claimed=claimed, saddle=saddle)
     out = args.out_dir
-    save_figure(fig, "headline_fig4_36", out, registered=False)
+    save_figure(fig, "headline_fig4_36", out, registered=False, formats=args.formats)
     plt.close(fig)
     io.write_csv(pd.DataFrame(conditions), args.conditions)
 
@@ -106,7 +106,7 @@ def run(args) -> None:
               "theta1": float(np.degrees(lk.theta1)), "theta2": float(np.degrees(lk.theta2))}
     fig, ax = plt.subplots(figsize=(4.5, 4.5))
     report_figures.plot_linkage_diagram(ax, pts, angles_deg=angles)
-    save_figure(fig, "linkage_diagram", out, registered=False)
+    save_figure(fig, "linkage_diagram", out, registered=False, formats=args.formats)
     plt.close(fig)
 
 
@@ -118,7 +118,9 @@ def main(argv=None) -> int:
     p.add_argument("--saddle", type=float, required=True, help="preferred saddle height [%%]")
     p.add_argument("--diagram-angle", type=float, required=True, help="crank angle [deg]")
     p.add_argument("--diagram-saddle", type=float, required=True, help="saddle height [%%]")
-    p.add_argument("--out-dir", required=True, help="folder for the PNG and PDF files")
+    p.add_argument("--out-dir", required=True, help="folder for the figure files")
+    p.add_argument("--formats", type=lambda s: s.split(","), default=["png"],
+                   help="comma-separated file formats (png, pdf, svg; default png)")
     p.add_argument("--conditions", required=True, help="CSV: what the headline shows")
     p.add_argument("averages", nargs="+")
     run(p.parse_args(argv))

@@ -369,11 +369,13 @@ def reach_text(reach: pd.DataFrame, model: str, saddle_definition: str) -> str:
 
 
 def make_family(notebook: str, model: str, tables: dict, defaults: Defaults, out_dir,
-                registry=None, only: str = "", others: dict | None = None) -> pd.DataFrame:
+                registry=None, only: str = "", others: dict | None = None,
+                formats=("png",)) -> pd.DataFrame:
     """Draw and save every registered figure of one notebook family.
 
     ``only``: comma-separated figure ids to restrict to (a reduced run); empty for all.
     ``others``: other models' tables, for identical axes (see `draw`).
+    ``formats``: the files written per figure (`cyclimb.figures.style.save_figure`).
 
     Returns a table ``figure, status`` for ``figures/index.csv``.
     """
@@ -388,7 +390,7 @@ def make_family(notebook: str, model: str, tables: dict, defaults: Defaults, out
         if keep and fid not in keep:
             continue
         fig, status = draw(get_figure(fid, registry), model, tables, defaults, text, others)
-        save_figure(fig, fid, out_dir, registry=registry)
+        save_figure(fig, fid, out_dir, registry=registry, formats=formats)
         plt.close(fig)
         rows.append({"figure": fid, "status": status})
     return pd.DataFrame(rows, columns=["figure", "status"])

@@ -141,10 +141,12 @@ def draw_overlay(spec: FigureSpec, tables_by_model: dict, defaults: chapter4.Def
 
 
 def make_overlays(notebook: str, tables_by_model: dict, defaults: chapter4.Defaults, out_dir,
-                  *, registry=None, only: str = "") -> pd.DataFrame:
+                  *, registry=None, only: str = "",
+                  formats=("png",)) -> pd.DataFrame:
     """Draw and save the overlay of every registered thesis figure of ``notebook`` (figures
     with a thesis number; compendium figures such as fig8_01 have no per-model pair);
-    returns the ``figure, status`` table for ``figures/index.csv`` (model ``both``)."""
+    returns the ``figure, status`` table for ``figures/index.csv`` (model ``both``).
+    ``formats``: the files written per figure (`cyclimb.figures.style.save_figure`)."""
     from .registry import figures_for, get_figure
     from .style import save_figure
 
@@ -159,7 +161,7 @@ def make_overlays(notebook: str, tables_by_model: dict, defaults: chapter4.Defau
         if (keep and fid not in keep) or not spec.thesis_number:
             continue
         fig, status = draw_overlay(spec, tables_by_model, defaults, texts)
-        save_figure(fig, fid, out_dir, registry=registry)
+        save_figure(fig, fid, out_dir, registry=registry, formats=formats)
         plt.close(fig)
         rows.append({"figure": fid, "status": status})
     return pd.DataFrame(rows, columns=["figure", "status"])

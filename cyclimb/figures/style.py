@@ -1,6 +1,6 @@
 """Saving figures byte-stably, and the shared axis and placeholder helpers.
 
-`save_figure` writes ``<id>.png`` and ``<id>.pdf`` for a registered figure id
+`save_figure` writes ``<id>.png`` (and ``.pdf`` if asked) for a registered figure id
 (STYLE.md section 6), after `figure_problems` has checked that the figure was drawn
 under the packaged style ``plt.style.use("cyclimb.figures.paper")`` and labels nothing
 with a name from code. The helpers take an ``ax``, return it and never set rcParams.
@@ -114,11 +114,11 @@ def save_figure(
     figure_id: str,
     out_dir: str | os.PathLike[str],
     *,
-    formats: Sequence[str] = ("png", "pdf"),
+    formats: Sequence[str] = ("png",),
     registry: str | os.PathLike[str] | None = None,
     registered: bool = True,
 ) -> dict[str, Path]:
-    """Write ``fig`` as ``out_dir/<figure_id>.png`` and ``.pdf``, byte-stably.
+    """Write ``fig`` as ``out_dir/<figure_id>.png`` (and ``.pdf``, ``.svg``), byte-stably.
 
     Parameters
     ----------
@@ -129,7 +129,9 @@ def save_figure(
     out_dir : path-like
         Directory, created if missing (e.g. ``figures/consistent``).
     formats : sequence of str, optional
-        Any of ``"png"``, ``"pdf"`` (vector copy), ``"svg"``.
+        Any of ``"png"``, ``"pdf"`` (vector copy), ``"svg"``; default PNG only. The
+        pipeline passes config ``figures.formats`` (PDF copies in ``config/full.yaml``):
+        a PDF costs about as much again as the PNG (font subsetting).
     registry : path-like, optional
         Registry CSV to validate ``figure_id`` against; default ``data/figures.csv``.
     registered : bool, optional

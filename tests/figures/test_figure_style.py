@@ -53,9 +53,10 @@ def _paper_style():
 def test_save_figure_is_byte_stable(tmp_path, monkeypatch):
     monkeypatch.setenv("SOURCE_DATE_EPOCH", "1700000000")
     fig = _figure()
-    first = save_figure(fig, "fig4_01a", tmp_path / "one")
-    again = save_figure(fig, "fig4_01a", tmp_path / "two")
-    other = save_figure(_figure(), "fig4_01a", tmp_path / "three")  # rebuilt figure
+    both = ("png", "pdf")
+    first = save_figure(fig, "fig4_01a", tmp_path / "one", formats=both)
+    again = save_figure(fig, "fig4_01a", tmp_path / "two", formats=both)
+    other = save_figure(_figure(), "fig4_01a", tmp_path / "three", formats=both)  # rebuilt
     for fmt in ("png", "pdf"):
         data = first[fmt].read_bytes()
         assert first[fmt].name == f"fig4_01a.{fmt}"
@@ -66,6 +67,7 @@ def test_save_figure_is_byte_stable(tmp_path, monkeypatch):
     assert b"CreationDate" not in first["pdf"].read_bytes()
     assert sorted(p.name for p in (tmp_path / "one").iterdir()) == ["fig4_01a.pdf",
                                                                    "fig4_01a.png"]
+    assert list(save_figure(fig, "fig4_01a", tmp_path / "four")) == ["png"]  # the default
 
 
 def test_bad_figure_id_raises_naming_it(tmp_path):
@@ -85,7 +87,7 @@ def test_failure_during_save_leaves_no_file(tmp_path, monkeypatch):
 
     monkeypatch.setattr(fig, "savefig", savefig)
     with pytest.raises(RuntimeError, match="disk full"):
-        save_figure(fig, "fig4_43b", tmp_path)
+        save_figure(fig, "fig4_43b", tmp_path, formats=("png", "pdf"))
     assert list(tmp_path.iterdir()) == []  # neither the PNG nor a temp file
 
 

@@ -45,6 +45,7 @@ def load(cfg):
 def test_shipped_configs_pass():
     load(merged())
     load(merged(CI))
+    load(merged(yaml.safe_load((REPO / "config/full.yaml").read_text())))
 
 
 def test_shipped_config_has_no_development_mirror():
@@ -59,6 +60,10 @@ BAD = [
     ("n_angles_text", {"n_angles": "many"}, "n_angles='many'", "not of type 'integer'"),
     ("nan_saddle", {"figures": {"saddle_pct": math.nan}}, "figures.saddle_pct=nan",
      "not a finite number"),
+    ("formats_without_png", {"figures": {"formats": ["pdf"]}}, "figures.formats=['pdf']",
+     "must include png"),
+    ("formats_unknown", {"figures": {"formats": ["png", "tiff"]}}, "figures.formats[1]='tiff'",
+     "is not one of"),
     ("inf_in_list", {"sweep": {"accel_m_s2": [0, 1, math.inf]}}, "sweep.accel_m_s2[2]=inf",
      "not a finite number"),
     ("nan_nested", {"uncertainty": {"claims": {"knee_crossing_rpm": math.nan}}},

@@ -19,8 +19,9 @@ for _family in FAMILIES:
         output:
             nb=f"results/notebooks/{{model}}/{_family}.ipynb",
             status=f"results/figstatus/{{model}}/{_family}.csv",
-            png=expand("figures/{{model}}/{fig}.png", fig=FIGURES[_family]),
-            pdf=expand("figures/{{model}}/{fig}.pdf", fig=FIGURES[_family]),
+            figs=expand(
+                "figures/{{model}}/{fig}.{ext}", fig=FIGURES[_family], ext=FORMATS
+            ),
         log:
             f"logs/{{model}}/{_family}.log",
         conda:
@@ -29,13 +30,14 @@ for _family in FAMILIES:
             family=_family,  # a value, bound now (the shell string is formatted later)
             sweeps_dir=lambda wc, input: folder(input.reach),
             fig_dir=lambda wc, output: folder(
-                output.png[0] if output.png else output.nb
+                output.figs[0] if output.figs else output.nb
             ),
             saddle=config["figures"]["saddle_pct"],
             accel=config["figures"]["accel_m_s2"],
             friction=config["figures"]["friction_coeff"],
             only=",".join(FIGURES[_family]) if ONLY else "",  # the declared outputs
             compare=",".join(MODELS),
+            formats=",".join(FORMATS),
         shell:
             papermill(
                 "-p family {params.family} -p model {wildcards.model} "
@@ -43,7 +45,8 @@ for _family in FAMILIES:
                 "-p status_csv {output.status:q} "
                 "-p saddle_pct {params.saddle} -p accel_m_s2 {params.accel} "
                 "-p friction_coeff {params.friction} -p only '{params.only}' "
-                "-p compare_models {params.compare} > {log} 2>&1"
+                "-p compare_models {params.compare} -p formats {params.formats} "
+                "> {log} 2>&1"
             )
 
 
@@ -66,8 +69,9 @@ for _family in OVERLAY_FAMILIES:
             code=[*FIGURE_CODE, *EVIDENCE_CODE, "cyclimb/app/pipeline.py"],
         output:
             status=f"results/figstatus/both/{_family}.csv",
-            png=expand("figures/both/{fig}.png", fig=THESIS_FIGURES[_family]),
-            pdf=expand("figures/both/{fig}.pdf", fig=THESIS_FIGURES[_family]),
+            figs=expand(
+                "figures/both/{fig}.{ext}", fig=THESIS_FIGURES[_family], ext=FORMATS
+            ),
         log:
             f"logs/both/{_family}.log",
         conda:
@@ -80,12 +84,14 @@ for _family in OVERLAY_FAMILIES:
             friction=config["figures"]["friction_coeff"],
             only=",".join(THESIS_FIGURES[_family]),
             sweeps=lambda wc, input: os.path.dirname(input.friction),
-            out_dir=lambda wc, output: os.path.dirname(output.png[0]),
+            out_dir=lambda wc, output: os.path.dirname(output.figs[0]),
+            formats=",".join(FORMATS),
         shell:
             "python -m cyclimb.app.pipeline overlay --family {params.family} "
             "--models {params.models} --sweeps-dir {params.sweeps:q} --saddle {params.saddle} "
             "--accel {params.accel} --friction {params.friction} --only '{params.only}' "
-            "--out-dir {params.out_dir:q} --status {output.status:q} > {log} 2>&1"
+            "--out-dir {params.out_dir:q} --formats {params.formats} "
+            "--status {output.status:q} > {log} 2>&1"
 
 
 FIGURE_STATUS = expand(

@@ -18,10 +18,10 @@ rule report_figures:
         data=MODEL_DATA,  # the labelled linkage is drawn from the model's geometry
         code=[*MODEL_CODE, *FIGURE_CODE, "cyclimb/app/report_figures.py"],
     output:
-        png=expand(
+        figs=expand(
             "figures/report/{f}.{ext}",
             f=["headline_fig4_36", "linkage_diagram"],
-            ext=["png", "pdf"],
+            ext=FORMATS,
         ),
         conditions="results/report/headline_conditions.csv",
     log:
@@ -29,7 +29,8 @@ rule report_figures:
     conda:
         CONDA_ENV
     params:
-        out_dir=lambda wildcards, output: os.path.dirname(output.png[0]),
+        out_dir=lambda wildcards, output: os.path.dirname(output.figs[0]),
+        formats=",".join(FORMATS),
         saddle=config["figures"]["saddle_pct"],
         # 60 deg: every segment and angle of Fig 3.4 is distinct; 75 %: the thesis's most
         # favourable height (section 4.10), reachable under both models
@@ -39,6 +40,7 @@ rule report_figures:
         "python -m cyclimb.app.report_figures --claims {input.claims:q} "
         "--reach {input.reach:q} --saddle {params.saddle} --diagram-angle {params.angle} "
         "--diagram-saddle {params.diagram_saddle} --out-dir {params.out_dir:q} "
+        "--formats {params.formats} "
         "--conditions {output.conditions:q} {input.averages:q} > {log} 2>&1"
 
 

@@ -47,20 +47,23 @@ rule subjects:
     output:
         nb="results/notebooks/subjects.ipynb",
         tables=expand("results/stats/{t}.csv", t=STATS_TABLES),
-        png=expand("figures/subjects/{fig}.png", fig=REGISTERED["subjects"]),
-        pdf=expand("figures/subjects/{fig}.pdf", fig=REGISTERED["subjects"]),
+        figs=expand(
+            "figures/subjects/{fig}.{ext}", fig=REGISTERED["subjects"], ext=FORMATS
+        ),
     log:
         "logs/subjects.log",
     conda:
         CONDA_ENV
     params:
         out_dir=lambda wc, output: folder(output.tables[0]),
-        fig_dir=lambda wc, output: folder(output.png),
+        fig_dir=lambda wc, output: folder(output.figs[0]),
+        formats=",".join(FORMATS),
     shell:
         papermill(
             "-p responses_csv {input.responses:q} "
             "-p responses_sha256 {input.responses_sha256:q} "
             "-p summary_rows_csv {input.summary_rows:q} -p out_dir {params.out_dir:q} "
             "-p fig_dir {params.fig_dir:q} -p model_averages_csv {input.averages:q} "
+            "-p formats {params.formats} "
             "> {log} 2>&1"
         )

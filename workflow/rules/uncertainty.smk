@@ -103,7 +103,7 @@ rule uncertainty:
         figs=expand(
             "figures/uncertainty/{fig}.{ext}",
             fig=REGISTERED["uncertainty"],
-            ext=["png", "pdf"],
+            ext=FORMATS,
         ),
     log:
         "logs/uncertainty/notebook.log",
@@ -115,9 +115,11 @@ rule uncertainty:
         fig_dir=lambda wc, output: folder(output.figs[0]),
         models=",".join(UQ["models"]),
         saddle=",".join(str(s) for s in UQ["conditions"]["saddle_pct"]),
+        formats=",".join(FORMATS),
     shell:
         papermill(
             "-p uq_dir {params.uq_dir:q} -p sweeps_dir {params.sweeps_dir:q} "
             "-p fig_dir {params.fig_dir:q} "
-            "-p models {params.models} -p saddle_pct {params.saddle} > {log} 2>&1"
+            "-p models {params.models} -p saddle_pct {params.saddle} "
+            "-p formats {params.formats} > {log} 2>&1"
         )

@@ -128,8 +128,9 @@ rule validation:
             p=["constant_power", "measured_loads"],
         ),
         figstatus="results/figstatus/{model}/validation.csv",
-        png=expand("figures/{{model}}/{fig}.png", fig=FIGURES["validation"]),
-        pdf=expand("figures/{{model}}/{fig}.pdf", fig=FIGURES["validation"]),
+        figs=expand(
+            "figures/{{model}}/{fig}.{ext}", fig=FIGURES["validation"], ext=FORMATS
+        ),
     log:
         "logs/{model}/validation.log",
     conda:
@@ -137,7 +138,7 @@ rule validation:
     params:
         out_dir=lambda wc, output: folder(output.tables[0]),
         # the declared figures' folder (none declared: nothing is drawn, "none" below)
-        fig_dir=lambda wc, output: folder(output.png[0] if output.png else output.nb),
+        fig_dir=lambda wc, output: folder(output.figs[0] if output.figs else output.nb),
         # the measured-load tables (consistent model; the printed model reads none)
         measured_dir=lambda wc, input: (
             folder(input.measured[0]) if input.measured else folder(input.profiles)
@@ -151,6 +152,7 @@ rule validation:
         saddle=config["figures"]["saddle_pct"],
         accel=config["figures"]["accel_m_s2"],
         friction=config["figures"]["friction_coeff"],
+        formats=",".join(FORMATS),
     shell:
         papermill(
             "-p model {wildcards.model} -p profiles_csv {input.profiles:q} "
@@ -161,5 +163,5 @@ rule validation:
             "-p friction_coeff {params.friction} "
             "-p published_csv {input.published:q} -p model_values_csv {input.model_values:q} "
             "-p cadence_map_csv {input.cadence_map:q} -p bands_csv {input.bands:q} "
-            "> {log} 2>&1"
+            "-p formats {params.formats} > {log} 2>&1"
         )

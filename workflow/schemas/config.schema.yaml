@@ -57,6 +57,14 @@ properties:
       saddle_pct: {$ref: "#/definitions/saddle"}
       accel_m_s2: {$ref: "#/definitions/accel"}
       friction_coeff: {$ref: "#/definitions/mu"}
+      formats:
+        description: >-
+          file formats of every figure (png always: the report shows it; pdf adds a vector
+          copy). Absent = [png].
+        type: array
+        uniqueItems: true
+        minItems: 1
+        items: {enum: [png, pdf, svg]}
       only:
         description: restrict the run to these figure ids of data/figures.csv (empty or absent = all)
         type: array
