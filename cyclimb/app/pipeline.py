@@ -289,10 +289,23 @@ def step_uq_sobol(args) -> None:
 
 
 def step_report(args) -> None:
-    """The HTML and PDF report (:func:`cyclimb.report.build.build`)."""
+    """The HTML and PDF report (:func:`cyclimb.report.build.build`).
+
+    ``--config`` is the pipeline's effective configuration as JSON and ``--config-files``
+    its sources in merge order (a JSON list); without ``--config`` the report reads
+    ``config/config.yaml`` and says so.
+    """
     from cyclimb.report import build
+    config = json.loads(args.config) if args.config is not None else None
+    files = json.loads(args.config_files) if args.config_files is not None else None
+    if config is not None and not isinstance(config, dict):
+        raise ValueError(f"--config is not a JSON object: {args.config[:80]}")
+    if files is not None and not (isinstance(files, list)
+                                  and all(isinstance(f, str) for f in files)):
+        raise ValueError(f"--config-files is not a JSON list of strings: {args.config_files}")
     made = build.build(args.root, src=args.src, out=args.out, html=not args.no_html,
-                       pdf=not args.no_pdf, strict=not args.lenient)
+                       pdf=not args.no_pdf, strict=not args.lenient, config=config,
+                       config_files=files)
     for kind, path in made.items():
         print(f"{kind}: {path}")
 
@@ -424,6 +437,10 @@ def main(argv=None) -> int:
     s.add_argument("--no-html", action="store_true")
     s.add_argument("--no-pdf", action="store_true")
     s.add_argument("--lenient", action="store_true", help="warnings are not errors")
+    s.add_argument("--config", help="the effective pipeline configuration (JSON object; "
+                   "default: read config/config.yaml)")
+    s.add_argument("--config-files", help="where --config came from, in merge order (JSON "
+                   "list of paths relative to ROOT; '--config' for command-line values)")
     s.set_defaults(func=step_report)
     s = sub.add_parser("index")
     s.add_argument("--models", required=True)

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import os
 import re
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import pandas as pd
@@ -37,15 +38,33 @@ def slug(text: str) -> str:
     return re.sub(r"[^a-z0-9]+", "-", str(text).lower()).strip("-")
 
 
-class Context:
-    """The checkout being reported on, and the inputs read or found missing."""
+DEFAULT_CONFIG = "config/config.yaml"  # the Snakefile's configfile
 
-    def __init__(self, root: str | os.PathLike):
+
+class Context:
+    """The checkout being reported on, its configuration, and the inputs read or missing.
+
+    ``config`` is the configuration the pipeline ran with (Snakemake's effective
+    ``config``, after every ``configfile:``, ``--configfile`` and ``--config``) and
+    ``config_files`` where it came from, in merge order (files relative to ``root``;
+    ``"--config"`` for command-line values). Without ``config`` (`build` called by hand)
+    `DEFAULT_CONFIG` is read from ``root`` and ``config_given`` is False: a pipeline run
+    with ``--configfile`` or ``--config`` may have used other values.
+    """
+
+    def __init__(self, root: str | os.PathLike, *, config: Mapping | None = None,
+                 config_files: Sequence[str] | None = None):
         self.root = Path(root).resolve()
         self.read: set[str] = set()
         self.missing: list[dict] = []
-        cfg = self.root / "config" / "config.yaml"
-        self.config = yaml.safe_load(cfg.read_text()) if cfg.exists() else {}
+        self.config_given = config is not None
+        if config is None:
+            cfg = self.root / DEFAULT_CONFIG
+            config = (yaml.safe_load(cfg.read_text(encoding="utf-8")) or {}) \
+                if cfg.exists() else {}
+            config_files = [DEFAULT_CONFIG] if cfg.exists() else []
+        self.config: dict = dict(config)
+        self.config_files: tuple[str, ...] = tuple(config_files or ())
 
     def exists(self, rel: str) -> bool:
         return (self.root / rel).is_file()

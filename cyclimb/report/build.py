@@ -15,6 +15,7 @@ visible "not built" block naming the file. The report reads only ``data/``, ``co
 from __future__ import annotations
 
 import os
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from cyclimb.report import colophon as colophon_mod
@@ -107,9 +108,14 @@ def unlink_missing(pages: list[dict]) -> None:
                              for r in b["rows"]]
 
 
-def collect(root: str | os.PathLike) -> tuple[list[dict], Context]:
-    """All pages of the report (the summary first) and the context that read them."""
-    ctx = Context(root)
+def collect(root: str | os.PathLike, *, config: Mapping | None = None,
+            config_files: Sequence[str] | None = None) -> tuple[list[dict], Context]:
+    """All pages of the report (the summary first) and the context that read them.
+
+    ``config`` and ``config_files``: the configuration the pipeline ran with and its
+    sources (`Context`; default: ``config/config.yaml`` as read from ``root``).
+    """
+    ctx = Context(root, config=config, config_files=config_files)
     figures = figure_table(ctx)
     got = verdicts.claim_table(ctx)
     claims, models = got if got is not None else (None, [])
@@ -143,6 +149,29 @@ def collect(root: str | os.PathLike) -> tuple[list[dict], Context]:
     return pages, ctx
 
 
+def config_blocks(col: colophon_mod.Colophon) -> list[dict]:
+    """Which configuration built the report: its sources in order, then its values."""
+    names = [("values given with --config on the command line" if f == "--config" else f)
+             for f in col.config_files]
+    if not col.config_given:
+        lead = [para("No configuration was passed to this build (it was not run by the "
+                     "pipeline's report rule), so this is "
+                     + (f"{names[0]} as read from the checkout" if names else
+                        "empty: config/config.yaml does not exist")
+                     + "; a pipeline run with --configfile or --config may have used other "
+                     "values.")]
+    elif names:
+        lead = [para("The configuration the pipeline ran with, merged from these sources in "
+                     "this order (each overrides the ones before it, key by key):"),
+                bullets(names)]
+    else:
+        lead = [para("The configuration the pipeline ran with (it named no source file):")]
+    return [heading("Configuration", "sec-config"), *lead,
+            para("The effective configuration, keys sorted:" if col.config_given else
+                 "Its values, keys sorted:"),
+            {"kind": "code", "language": "yaml", "text": col.config_yaml or "{}\n"}]
+
+
 def colophon_page(ctx: Context, col: colophon_mod.Colophon) -> dict:
     """Commit, build date, configuration, key package versions and input hashes.
 
@@ -159,14 +188,13 @@ def colophon_page(ctx: Context, col: colophon_mod.Colophon) -> dict:
     top = {ln.split("<")[0].split("=")[0].strip().lower().replace("_", "-")
            for ln in wanted.splitlines() if ln.strip() and not ln.startswith("#")}
     pk = col.packages[col.packages["package"].isin(top)] if top else col.packages.head(30)
-    ins = col.inputs[col.inputs["file"].str.match(r"(data|config)/")]
+    ins = col.inputs[col.inputs["file"].str.match(r"(data|config)/")
+                     | col.inputs["file"].isin(col.config_files)]
     return page("colophon", "Colophon", [
         para(f"Built from git commit {col.commit or '(not a git checkout)'}. "
              + (dirty if col.commit else "")),
         para(f"Build date: {col.date}; source: {col.epoch_source}."),
-        heading("Configuration", "sec-config"),
-        para("The pipeline configuration this report was built with:"),
-        {"kind": "code", "language": "yaml", "text": col.config or "(no config/config.yaml)"},
+        *config_blocks(col),
         heading("Packages", "sec-packages"),
         para(f"{len(col.packages)} installed packages; the top-level ones are listed, all of "
              "them in the linked CSV."),
@@ -181,18 +209,28 @@ def colophon_page(ctx: Context, col: colophon_mod.Colophon) -> dict:
 
 
 def input_files(ctx: Context) -> list[str]:
-    """Every file the report read, plus the data ledgers and the report's own sources."""
+    """Every file the report read, plus the data ledgers, the configuration files (those
+    of the build inside the checkout, and ``config/*.yaml``) and the report's sources."""
     extra = ctx.glob("data/*.csv") + ctx.glob("config/*.yaml") + ctx.glob(f"{REPORT_DIR}/*")
+    for f in ctx.config_files:
+        full = (ctx.root / f).resolve()
+        if full.is_file() and full.is_relative_to(ctx.root):
+            extra.append(full.relative_to(ctx.root).as_posix())
     return sorted(ctx.read | set(extra) | set(notebook_paths(ctx)))
 
 
-def build_sources(root: str | os.PathLike, src: str | os.PathLike) -> dict:
+def build_sources(root: str | os.PathLike, src: str | os.PathLike, *,
+                  config: Mapping | None = None,
+                  config_files: Sequence[str] | None = None) -> dict:
     """Write the MyST book and the typst document for ``root`` into ``src``.
 
-    Returns the pages (with the colophon) as written to ``src/report.json``.
+    ``config`` and ``config_files`` are as in `collect`. Returns the pages (with the
+    colophon) as written to ``src/report.json``.
     """
-    pages, ctx = collect(root)
-    col = colophon_mod.colophon(ctx.root, input_files(ctx))
+    pages, ctx = collect(root, config=config, config_files=config_files)
+    col = colophon_mod.colophon(ctx.root, input_files(ctx), config=ctx.config,
+                                config_files=ctx.config_files,
+                                config_given=ctx.config_given)
     pages.append(colophon_page(ctx, col))
     meta = {"title": "Does the thesis reproduce?", "date": col.date,
             "commit": col.commit or "not a git checkout"}
@@ -204,18 +242,21 @@ def build_sources(root: str | os.PathLike, src: str | os.PathLike) -> dict:
 
 def build(root: str | os.PathLike = ".", *, src: str | os.PathLike | None = None,
           out: str | os.PathLike | None = None, html: bool = True, pdf: bool = True,
-          strict: bool = True) -> dict[str, Path]:
+          strict: bool = True, config: Mapping | None = None,
+          config_files: Sequence[str] | None = None) -> dict[str, Path]:
     """Build the HTML book (Jupyter Book 1) and the PDF (typst) of the checkout ``root``.
 
     Sources go to ``src`` (default ``root/results/report_src``); the HTML to
     ``out/_build/html/index.html`` and the PDF to ``out/_build/report.pdf`` (default
     ``out`` is ``root/report``). ``strict`` turns Sphinx and typst warnings, remote
-    resources and missing glyphs into errors.
+    resources and missing glyphs into errors. ``config`` is the configuration the
+    pipeline ran with and ``config_files`` its sources in merge order (the report rule
+    passes both); without ``config`` the report uses ``config/config.yaml`` and says so.
     """
     root = Path(root).resolve()
     src = Path(src).resolve() if src else root / "results" / "report_src"
     out = Path(out).resolve() if out else root / REPORT_DIR
-    info = build_sources(root, src)
+    info = build_sources(root, src, config=config, config_files=config_files)
     made = {}
     if html:
         made["html"] = render.jupyter_book(src, out, strict=strict)

@@ -1,7 +1,8 @@
-"""Provenance of a report build: commit, build date, package versions, input hashes.
+"""Provenance of a report build: commit, build date, configuration, packages, input hashes.
 
-Everything here is read from the checkout and the running environment, never typed in,
-so the colophon of the report states exactly what it was built from.
+Everything here is read from the checkout and the running environment, or passed by the
+pipeline (its effective configuration), never typed in, so the colophon of the report
+states exactly what it was built from.
 """
 
 from __future__ import annotations
@@ -10,22 +11,23 @@ import datetime as dt
 import importlib.metadata
 import os
 import subprocess
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
+import yaml
 
 from cyclimb import io
 
 
-def _git(root: Path, *args: str) -> str | None:
+def _git(root: Path, *args: str, strip: bool = True) -> str | None:
     try:
         out = subprocess.run(["git", "-C", str(root), *args], capture_output=True,
                              text=True, check=True, timeout=30)
     except (OSError, subprocess.SubprocessError):
         return None
-    return out.stdout.strip()
+    return out.stdout.strip() if strip else out.stdout
 
 
 def git_commit(root: str | os.PathLike) -> str | None:
@@ -39,7 +41,9 @@ def git_commit(root: str | os.PathLike) -> str | None:
 
 def git_dirty(root: str | os.PathLike, paths: Iterable[str] = ()) -> list[str]:
     """Tracked files under ``paths`` (all if empty) that differ from ``HEAD``."""
-    out = _git(Path(root), "status", "--porcelain", "--untracked-files=no", "--", *paths)
+    # unstripped: each line is "XY path", and " M README.md" starts with a space
+    out = _git(Path(root), "status", "--porcelain", "--untracked-files=no", "--", *paths,
+               strip=False)
     return [line[3:] for line in (out or "").splitlines() if line.strip()]
 
 
@@ -102,8 +106,16 @@ class Colophon:
         Build date [s since epoch, UTC]; see `build_epoch`.
     epoch_source : str
         Where ``epoch`` came from.
-    config : str
-        The pipeline configuration file, verbatim (empty if absent).
+    config : dict
+        The pipeline configuration the report was built with (empty if none): Snakemake's
+        effective ``config`` when the pipeline passed it, else ``config/config.yaml``.
+    config_files : tuple of str
+        Where ``config`` came from, in the order they were merged (each overrides the
+        ones before it, key by key): files relative to the checkout, and ``"--config"``
+        for values given on Snakemake's command line.
+    config_given : bool
+        True if the pipeline passed ``config``; False if none was passed (`build` called
+        by hand) and ``config/config.yaml`` was read instead.
     packages : pandas.DataFrame
         Columns ``package, version``.
     inputs : pandas.DataFrame
@@ -114,7 +126,9 @@ class Colophon:
     dirty: tuple[str, ...]
     epoch: int | None
     epoch_source: str
-    config: str
+    config: dict
+    config_files: tuple[str, ...]
+    config_given: bool
     packages: pd.DataFrame
     inputs: pd.DataFrame
 
@@ -122,20 +136,37 @@ class Colophon:
     def date(self) -> str:
         return format_epoch(self.epoch)
 
+    @property
+    def config_yaml(self) -> str:
+        """``config`` as YAML, keys sorted (the same text for the same values)."""
+        return config_yaml(self.config)
 
-def colophon(root: str | os.PathLike, inputs: Iterable[str | os.PathLike],
-             config: str = "config/config.yaml") -> Colophon:
-    """Collect the `Colophon` of a build of the checkout at ``root``."""
+
+def config_yaml(config: Mapping) -> str:
+    """``config`` as YAML with sorted keys, lists of plain values on one line."""
+    return yaml.safe_dump(dict(config), sort_keys=True, default_flow_style=None,
+                          allow_unicode=True, width=88) if config else ""
+
+
+def colophon(root: str | os.PathLike, inputs: Iterable[str | os.PathLike], *,
+             config: Mapping, config_files: Sequence[str] = (),
+             config_given: bool = True) -> Colophon:
+    """Collect the `Colophon` of a build of the checkout at ``root`` with ``config``.
+
+    ``config``, ``config_files`` and ``config_given`` are as in `Colophon`
+    (`cyclimb.report.blocks.Context` has them).
+    """
     root = Path(root)
     epoch, source = build_epoch(root)
     commit = git_commit(root)
-    cfg = root / config
     return Colophon(
         commit=commit,
         dirty=tuple(git_dirty(root)) if commit else (),
         epoch=epoch,
         epoch_source=source,
-        config=cfg.read_text(encoding="utf-8") if cfg.exists() else "",
+        config=dict(config),
+        config_files=tuple(config_files),
+        config_given=config_given,
         packages=package_versions(),
         inputs=input_hashes(root, inputs),
     )

@@ -11,6 +11,7 @@ import copy
 import json
 import math
 import re
+import shlex
 
 import pytest
 import yaml
@@ -282,3 +283,29 @@ def test_bad_value_stops_snakemake_with_one_line(workdir, override, message):
     after = sorted(p.relative_to(workdir) for p in workdir.rglob("*") if p.is_file()
                    and ".snakemake" not in p.parts)
     assert [p for p in after if p not in before] == []
+
+
+def _report_command(stdout: str) -> list[str]:
+    line = next(ln for ln in stdout.splitlines() if "cyclimb.app.pipeline report" in ln)
+    return shlex.split(line.split(":", 1)[1].split(">")[0])
+
+
+def test_report_rule_passes_the_effective_config_and_its_files(workdir):
+    """The colophon's configuration is the one Snakemake merged: the Snakefile's
+    config.yaml, then each --configfile, then --config (Snakemake 9 lists the
+    --configfile files first in workflow.configfiles; the rule puts them in merge order)."""
+    proc = snakemake("-n", "-p", "report/_build/report.pdf", "--configfile", "config/ci.yaml",
+                     "--config", "n_angles=36", cwd=workdir)
+    words = _report_command(proc.stdout)
+    config = json.loads(words[words.index("--config") + 1])
+    assert json.loads(words[words.index("--config-files") + 1]) == [
+        "config/config.yaml", "config/ci.yaml", "--config"]
+    assert config["n_angles"] == 36
+    assert config["figures"]["only"] == CI["figures"]["only"]  # from ci.yaml
+    assert config["sweep"]["cadence_rpm"] == CI["sweep"]["cadence_rpm"] != BASE["sweep"][
+        "cadence_rpm"]
+    assert config["uncertainty"] == BASE["uncertainty"]  # ci.yaml does not set it
+    words = _report_command(snakemake("-n", "-p", "report/_build/report.pdf",
+                                      cwd=workdir).stdout)
+    assert json.loads(words[words.index("--config-files") + 1]) == ["config/config.yaml"]
+    assert json.loads(words[words.index("--config") + 1])["sweep"] == BASE["sweep"]
