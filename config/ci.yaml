@@ -25,3 +25,13 @@ published:
   n_angles_work: 360
   kautz_cadence_rpm: 64
   ericson_condition: {power_W: 60, cadence_rpm: 60}
+# The pipeline test runs everything twice: smaller uncertainty runs and a shorter animation
+# (one frame per 45 deg of crank) keep every stage in it at a fraction of the cost.
+explore:
+  frames: 8
+uncertainty:
+  monte_carlo:
+    n_samples: 2000
+    n_chunks: 2
+  sensitivity:
+    base_samples: 256

@@ -35,6 +35,19 @@ sweep:
   # and up, and the relation is linear by eq. 3.15 whatever the range.
   friction_coeff: [0, 0.01, 0.02, 0.03, 0.04, 0.05]
 
+# The explorer notebook run by the pipeline and the one-revolution animation
+# (figures/animation/linkage_<model>.gif): the Table 5.1 / section 5.3 recommendation for
+# recreation, 64 rpm, 2 m/s^2 and saddle 72-75 % (75 %: the most favourable height of
+# section 4.10). 36 frames = one per 10 deg of crank; 80 dpi and 12 frames per second are
+# display choices (not from the thesis).
+explore:
+  rpm: 64
+  accel_m_s2: 2
+  saddle_pct: 75
+  frames: 36
+  dpi: 80
+  fps: 12
+
 # External measured pedal data (issue 5): "" (the default) downloads them from the pinned
 # public addresses of data/external_sources.csv, checks their sha256 and keeps them in
 # .cache/external/ inside the project; offline, the validation says it skipped them and

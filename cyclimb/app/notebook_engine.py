@@ -11,6 +11,11 @@ the executed notebook through :func:`reproducible` (papermill writes what the en
 returns), which drops the run times papermill and nbclient record and numbers the cell
 ids, which jupytext and papermill draw at random. ``python -m cyclimb.app.notebook_engine
 source NOTEBOOK.py OUT.ipynb`` converts a jupytext source the same way.
+
+The pipeline runs papermill through ``python -m cyclimb.app.notebook_engine run ARGS``
+(papermill's own command line, ARGS unchanged): it loads jsonschema, which nbformat
+imports, without the optional checker that costs each notebook job about 1 s
+(:mod:`cyclimb.io.json_schema`).
 """
 
 from __future__ import annotations
@@ -20,8 +25,12 @@ import sys
 import tempfile
 import uuid
 
-from jupyter_client.manager import AsyncKernelManager
-from papermill.engines import NBClientEngine
+from cyclimb.io.json_schema import import_jsonschema
+
+import_jsonschema()  # first, before nbformat imports it (papermill, jupytext)
+
+from jupyter_client.manager import AsyncKernelManager  # noqa: E402
+from papermill.engines import NBClientEngine  # noqa: E402
 
 
 class IPCKernelManager(AsyncKernelManager):
@@ -89,14 +98,21 @@ def write_source(py_path, ipynb_path) -> None:
 
 
 def main(argv=None) -> int:
-    """``python -m cyclimb.app.notebook_engine source NOTEBOOK.py OUT.ipynb``."""
+    """``python -m cyclimb.app.notebook_engine source NOTEBOOK.py OUT.ipynb`` or
+    ``... run PAPERMILL_ARGS`` (papermill's command line)."""
     import argparse
 
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["run"]:
+        from papermill.cli import papermill
+
+        papermill.main(args=argv[1:], prog_name="papermill")  # exits with papermill's status
     parser = argparse.ArgumentParser(prog="python -m cyclimb.app.notebook_engine")
     sub = parser.add_subparsers(dest="command", required=True)
     s = sub.add_parser("source", help="jupytext source -> .ipynb with numbered cell ids")
     s.add_argument("py")
     s.add_argument("ipynb")
+    sub.add_parser("run", help="papermill's command line (the arguments after run)")
     args = parser.parse_args(argv)
     write_source(args.py, args.ipynb)
     return 0

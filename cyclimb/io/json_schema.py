@@ -6,7 +6,9 @@ compiles 38 lark grammars at import, about 1 s (python-jsonschema/jsonschema#139
 #1521), paid by every Snakemake start because the Snakefile validates the config. The
 project's schemas check no ``format`` (a `draft202012` validator checks formats only when
 given a format checker), so that module is kept from loading while jsonschema is first
-imported; afterwards ``import rfc3987_syntax`` works as usual.
+imported; afterwards ``import rfc3987_syntax`` works as usual. nbformat (papermill,
+jupytext) imports jsonschema too, so the notebook steps load them the same way
+(:mod:`cyclimb.app.notebook_engine`).
 """
 
 from __future__ import annotations
@@ -14,10 +16,15 @@ from __future__ import annotations
 import sys
 from collections.abc import Mapping
 
-__all__ = ["draft202012"]
+__all__ = ["draft202012", "import_jsonschema"]
 
 
-def _import_jsonschema():
+def import_jsonschema():
+    """``import jsonschema`` without its optional rfc3987-syntax checker; returns the module.
+
+    Call it before anything imports nbformat (papermill, jupytext), which imports
+    jsonschema: the first import decides.
+    """
     if "jsonschema" in sys.modules or "rfc3987_syntax" in sys.modules:
         import jsonschema
 
@@ -32,4 +39,4 @@ def _import_jsonschema():
 
 def draft202012(schema: Mapping):
     """A ``jsonschema.Draft202012Validator`` for ``schema`` (no format checking)."""
-    return _import_jsonschema().Draft202012Validator(schema)
+    return import_jsonschema().Draft202012Validator(schema)

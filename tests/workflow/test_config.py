@@ -309,7 +309,12 @@ def test_report_rule_passes_the_effective_config_and_its_files(workdir):
     assert config["figures"]["only"] == CI["figures"]["only"]  # from ci.yaml
     assert config["sweep"]["cadence_rpm"] == CI["sweep"]["cadence_rpm"] != BASE["sweep"][
         "cadence_rpm"]
-    assert config["uncertainty"] == BASE["uncertainty"]  # ci.yaml does not set it
+    # ci.yaml sets two uncertainty keys; the rest is config.yaml's, merged key by key
+    assert config["uncertainty"]["monte_carlo"]["n_samples"] == 2000 != BASE["uncertainty"][
+        "monte_carlo"]["n_samples"]
+    assert config["uncertainty"]["monte_carlo"]["seed"] == BASE["uncertainty"]["monte_carlo"][
+        "seed"]
+    assert config["uncertainty"]["claims"] == BASE["uncertainty"]["claims"]
     words = _report_command(snakemake("-n", "-p", "report/_build/report.pdf",
                                       cwd=workdir).stdout)
     assert json.loads(words[words.index("--config-files") + 1]) == ["config/config.yaml"]

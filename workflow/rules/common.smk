@@ -75,12 +75,14 @@ def final_targets():
 
 
 def papermill(arguments):
-    """Shell command of a notebook rule: papermill with IPC kernels (no port races when -j2
-    starts several at once), run in the project folder, so that the paths the rule passes
+    """Shell command of a notebook rule: papermill (through cyclimb.app.notebook_engine, which
+    loads it about 1 s faster) with IPC kernels (no port races when -j2 starts several at
+    once), run in the project folder, so that the paths the rule passes
     (from its {input}, {output} and params) are the project's; a notebook's own defaults
     (../results/...) are for opening it in notebooks/."""
     return (
-        "papermill {input.nb:q} {output.nb:q} -k cyclimb --engine cyclimb "
+        "python -m cyclimb.app.notebook_engine run "
+        "{input.nb:q} {output.nb:q} -k cyclimb --engine cyclimb "
         f"--cwd . --log-level WARNING {arguments}"
     )
 

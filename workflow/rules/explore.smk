@@ -1,16 +1,8 @@
 # The student explorer (notebooks/explore.py) run once without widgets, and the animated
 # linkage of one revolution (issue 8).
 
-# Table 5.1 / section 5.3 recommendation for recreation: 64 rpm, 2 m/s^2, saddle 72-75 %
-# (75 %: the most favourable height of section 4.10). 36 frames = one per 10 deg of crank.
-EXPLORE = {
-    "rpm": 64,
-    "accel": 2,
-    "saddle": 75,
-    "frames": 36,
-    "dpi": 80,
-    "fps": 12,
-}
+# The conditions and the animation's frames, dpi and speed: config "explore".
+EXPLORE = config["explore"]
 
 EXTRA_TARGETS.append("results/notebooks/explore.ipynb")
 EXTRA_TARGETS.extend(expand("figures/animation/linkage_{model}.gif", model=MODELS))
@@ -31,7 +23,7 @@ rule explore_notebook:
     params:
         fig_dir=lambda wc, output: folder(output.png),
         rpm=EXPLORE["rpm"],
-        saddle=EXPLORE["saddle"],
+        saddle=EXPLORE["saddle_pct"],
     shell:
         papermill(
             "-p interactive False -p rpm {params.rpm} -p saddle_pct {params.saddle} "
@@ -50,7 +42,12 @@ rule linkage_animation:
     conda:
         CONDA_ENV
     params:
-        **EXPLORE,
+        rpm=EXPLORE["rpm"],
+        accel=EXPLORE["accel_m_s2"],
+        saddle=EXPLORE["saddle_pct"],
+        frames=EXPLORE["frames"],
+        dpi=EXPLORE["dpi"],
+        fps=EXPLORE["fps"],
     shell:
         "python -m cyclimb.app.explore --out {output:q} --model {wildcards.model} "
         "--rpm {params.rpm} --accel {params.accel} --saddle {params.saddle} "

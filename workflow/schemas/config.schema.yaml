@@ -6,7 +6,7 @@ description: >
   next by cyclimb.app.config_check.
 type: object
 additionalProperties: false
-required: [models, n_angles, figures, sweep, uncertainty, published]
+required: [models, n_angles, figures, explore, sweep, uncertainty, published]
 definitions:
   rpm: {type: number, exclusiveMinimum: 0, maximum: 300}
   accel: {type: number, minimum: -10, maximum: 10}
@@ -70,6 +70,17 @@ properties:
         type: array
         uniqueItems: true
         items: {type: string, pattern: "^fig[0-9]_[0-9]{2}[a-z]?$"}
+  explore:
+    type: object
+    additionalProperties: false
+    required: [rpm, accel_m_s2, saddle_pct, frames, dpi, fps]
+    properties:
+      rpm: {$ref: "#/definitions/rpm"}
+      accel_m_s2: {$ref: "#/definitions/accel"}
+      saddle_pct: {$ref: "#/definitions/saddle"}
+      frames: {type: integer, minimum: 4, maximum: 360, description: frames per revolution}
+      dpi: {type: integer, minimum: 20, maximum: 300}
+      fps: {type: integer, minimum: 1, maximum: 60, description: frames per second}
   sweep:
     type: object
     additionalProperties: false
