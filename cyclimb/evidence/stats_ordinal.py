@@ -203,6 +203,17 @@ def signed_rank_exact_p(d: np.ndarray) -> float:
     return float(counts[dev >= abs(t - a.sum() / 2) - 1e-9].sum() / counts.sum())
 
 
+def _exact_p_rows(d: np.ndarray) -> np.ndarray:
+    """`signed_rank_exact_p` of each row of ``d``, shape (rows,).
+
+    p does not depend on the order of a row's values, and simulated integer ratings repeat
+    the same sorted rows many times (2,000 datasets per sample size), so each distinct
+    sorted row is evaluated once.
+    """
+    uniq, inverse = np.unique(np.sort(d, axis=1), axis=0, return_inverse=True)
+    return np.array([signed_rank_exact_p(row) for row in uniq])[inverse.ravel()]
+
+
 @dataclass(frozen=True)
 class PowerResult(_Frame):
     """Power of the two-sided exact signed-rank test, knee 95 % vs 75 %, shape (n_rows,).
@@ -259,7 +270,7 @@ def power_knee_95_vs_75(responses: pd.DataFrame, fit: OrdinalFit, *, n_grid=rang
         y75 = cats[(u[1] > np.cumsum(_category_probs(thr, base), -1)).sum(-1)]
         boot = rng.choice(d_obs, size=(n_sim, n), replace=True)
         for name, d in (("PO simulation", y95 - y75), ("resample observed differences", boot)):
-            pw = np.mean([signed_rank_exact_p(row) <= alpha for row in d])
+            pw = np.mean(_exact_p_rows(d) <= alpha)
             rows.append((name, n, pw))
     meth, ns, pws = (np.asarray(c) for c in zip(*rows, strict=True))
     ok = ns[(meth == "PO simulation") & (pws >= target)]

@@ -159,6 +159,15 @@ def test_signed_rank_all_positive_is_floor():
     assert co.signed_rank_exact_p(np.array([1, 1, 2, 1, 2, 1])) == pytest.approx(2 / 64, abs=1e-15)
 
 
+def test_exact_p_of_many_rows_equals_row_by_row():
+    """The power simulation's shortcut (each distinct sorted row once) changes no p value:
+    integer differences with zeros and ties, rows in any order."""
+    d = np.random.default_rng(3).integers(-3, 4, size=(400, 9))
+    d[:5] = 0  # all-zero rows: p = 1
+    np.testing.assert_array_equal(co._exact_p_rows(d),
+                                  [co.signed_rank_exact_p(row) for row in d])
+
+
 def test_pairwise_wilcoxon(responses):
     p = cs.pairwise_wilcoxon(responses).to_frame()
     assert len(p) == 9 and p["method"].str.startswith("Wilcoxon").all()
