@@ -48,6 +48,31 @@ explore:
   dpi: 80
   fps: 12
 
+# Claim checks (data/claims.csv) beyond the sweep grid.
+claims:
+  # Averages at heights off the sweep grid for the 40 % and "below 50 %" claims (sections
+  # 4.10, 5.1), at the crank speed of sections 4.6-4.10 (64 rpm, section 4.5).
+  saddle_scan:
+    rpm: 64
+    saddle_pct: [30, 35, 40, 45, 50, 55, 60, 65, 72, 75, 80, 85, 90, 95, 100]
+  # Figs 4.69-4.71 state 100 % (figures.saddle_pct, the default reading); the claims are
+  # also read at these section-4.6 heights [%].
+  other_saddle_pct: [72, 75, 80]
+
+# Constant mean crank power against cadence (section 4.5 against Redfield & Hull 1986).
+constant_power:
+  # Not stated: wide enough to hold the optima at every height and power below.
+  cadence_rpm: {start: 40, stop: 140, step: 1}
+  # Section 4.6 heights (Table 4.1 row 5).
+  saddle_pct: [72, 75, 80, 85, 90, 95, 100]
+  # Multiples of P_ref = 500 N x 0.17 m x 64 rpm (Table 4.1, section 4.5).
+  power_factors: [0.5, 1, 2]
+
+# The consistent model under measured pedal loads (issue 5): the section-4.6 heights it
+# reaches [%]. The Kautz et al. cadence is published.kautz_cadence_rpm below.
+measured_loads:
+  saddle_pct: [72, 75, 80]
+
 # External measured pedal data (issue 5): "" (the default) downloads them from the pinned
 # public addresses of data/external_sources.csv, checks their sha256 and keeps them in
 # .cache/external/ inside the project; offline, the validation says it skipped them and

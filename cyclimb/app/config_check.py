@@ -298,6 +298,8 @@ def check(config: Mapping, *, figure_ids: Sequence[str] = (), root: str | Path =
         if len(set(values)) != len(values):
             fail(f"sweep.{key}", config["sweep"][key], "lists a value twice")
     config_grid(config["sweep"]["cadence_rpm"])
+    if "constant_power" in config:
+        config_grid(config["constant_power"]["cadence_rpm"], "constant_power.cadence_rpm")
     for name in ("cadence_rpm", "power_W", "crank_length_mm"):
         if name in config.get("published", {}):
             config_grid(config["published"][name], f"published.{name}")

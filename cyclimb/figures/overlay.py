@@ -20,7 +20,7 @@ import pandas as pd
 
 from . import chapter4, claimed, validation
 from .registry import FigureSpec
-from .style import not_reachable_panel, note_under, substitution_note
+from .style import legend_outside, not_reachable_panel, note_under, substitution_note
 
 #: Colour of each model where a figure has one curve per model.
 MODEL_COLOR = {"printed": "C3", "consistent": "C0"}
@@ -60,11 +60,18 @@ def _plot(ax, sel, model, *, single_axes):
                             linestyle=chapter4.MODEL_LINE[model] if single_axes else "-",
                             colors=JOINT_COLOR,
                             single_color=MODEL_COLOR[model] if one_curve else None)
-    if not single_axes:  # each panel's legend says whose curves these are
-        handles, labels = ax.get_legend_handles_labels()
-        ax.legend(handles, labels, title=f"{model} model", fontsize="x-small",
-                  title_fontsize="x-small", loc="best", ncol=2 if spec.kind == "components"
-                  else 1)
+
+
+def _panel_legend(axes) -> None:
+    """One legend for side-by-side panels, right of the last one: every panel draws the same
+    curves (its title names the model), and a legend inside an axes covers some of them."""
+    drawn = [ax for ax in axes if ax.lines]
+    if not drawn:
+        return
+    handles, labels = drawn[-1].get_legend_handles_labels()
+    if handles:
+        axes[-1].legend(handles, labels, loc="upper left", bbox_to_anchor=(1.02, 1.0),
+                        borderaxespad=0.0, fontsize="x-small")
 
 
 def _status(selections) -> str:
@@ -137,6 +144,9 @@ def draw_overlay(spec: FigureSpec, tables_by_model: dict, defaults: chapter4.Def
     if panels:
         for ax in axes[1:]:
             ax.set_ylabel("")
+        _panel_legend(axes)
+    else:  # both models' curves on one axes: the legend beside it, covering none of them
+        legend_outside(axes[0], fontsize="x-small")
     return fig, _status(sels)
 
 

@@ -50,9 +50,30 @@ def test_components_get_one_panel_per_model_with_identical_axes(tables):
     fig, status = overlay.draw_overlay(spec, tables, chapter4.Defaults(100.0, 0.0))
     a, b = fig.axes
     assert a.get_ylim() == b.get_ylim() and a.get_xlim() == b.get_xlim()
-    assert [a.get_legend().get_title().get_text(), b.get_legend().get_title().get_text()] == [
-        "printed model", "consistent model"]
+    assert [a.get_title().split(":")[0], b.get_title().split(":")[0]] == ["printed",
+                                                                         "consistent"]
+    # one legend, right of the last panel, outside both axes
+    assert a.get_legend() is None
+    assert [t.get_text() for t in b.get_legend().get_texts()] == [
+        "inertial torque", "vertical force", "horizontal force", "ankle moment"]
+    _assert_outside(fig, b)
     assert status == "ok"
+    plt.close(fig)
+
+
+def _assert_outside(fig, ax):
+    """The axes' legend is drawn right of the axes, so it covers no curve."""
+    renderer = fig.canvas.get_renderer()
+    assert ax.get_legend().get_window_extent(renderer).x0 > ax.get_window_extent(renderer).x1
+
+
+def test_both_models_on_one_axes_have_their_legend_beside_it(tables):
+    fig, _ = overlay.draw_overlay(registry.get_figure("fig4_36b"), tables,
+                                  chapter4.Defaults(100.0, 0.0))
+    (ax,) = fig.axes
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "Knee, printed" in labels and "Knee, consistent" in labels
+    _assert_outside(fig, ax)
     plt.close(fig)
 
 

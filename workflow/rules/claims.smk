@@ -3,11 +3,6 @@
 EXTRA_TARGETS.append("results/claims/summary.csv")
 
 
-# Off-grid heights for the 40 % and "below 50 %" claims (sections 4.10, 5.1).
-SCAN_SADDLE = "30,35,40,45,50,55,60,65,72,75,80,85,90,95,100"
-SCAN_RPM = 64
-
-
 rule reading_sweeps:
     input:
         code=STUDY_CODE,
@@ -31,8 +26,8 @@ rule reading_sweeps:
         cadence_step=config["sweep"]["cadence_rpm"]["step"],
         friction=config["figures"]["friction_coeff"],
         angles=config["n_angles"],
-        scan_rpm=SCAN_RPM,
-        scan_saddle=SCAN_SADDLE,
+        scan_rpm=config["claims"]["saddle_scan"]["rpm"],
+        scan_saddle=_csv(config["claims"]["saddle_scan"]["saddle_pct"]),
     shell:
         "python -m cyclimb.app.pipeline readings --model {wildcards.model} "
         "--profile-rpm {params.profile_rpm} --profile-accel {params.profile_accel} "
@@ -75,8 +70,10 @@ rule claims:
         out_dir=lambda wc, output: folder(output.results),
         models=",".join(MODELS),
         # The default reading first: Figs 4.69-4.71 state 100 % (drawn at the nearest
-        # reachable height where a model cannot close it); then 72, 75, 80 %.
-        figure_saddle=_csv([config["figures"]["saddle_pct"], 72, 75, 80]),
+        # reachable height where a model cannot close it); then claims.other_saddle_pct.
+        figure_saddle=_csv(
+            [config["figures"]["saddle_pct"], *config["claims"]["other_saddle_pct"]]
+        ),
     shell:
         papermill(
             "-p sweeps_dir {params.sweeps_dir:q} -p out_dir {params.out_dir:q} "

@@ -83,10 +83,8 @@ rule saddle_scan:
     conda:
         CONDA_ENV
     params:
-        # Off-grid heights for the 40 % and "below 50 %" claims (sections 4.10, 5.1), at
-        # the crank speed of sections 4.6-4.10.
-        saddle="30,35,40,45,50,55,60,65,72,75,80,85,90,95,100",
-        rpm=64,
+        saddle=_csv(config["claims"]["saddle_scan"]["saddle_pct"]),
+        rpm=config["claims"]["saddle_scan"]["rpm"],
         angles=config["n_angles"],
     shell:
         "python -m cyclimb.app.pipeline saddle-scan --model {wildcards.model} "

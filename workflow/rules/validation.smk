@@ -35,10 +35,9 @@ rule measured_loads:
         # config external_mirror, else $CYCLIMB_EXTERNAL_MIRROR, else "" (download);
         # quoted here: an empty mirror must stay one shell word
         mirror=quoted(external_mirror()),
-        # Section 4.6 heights the consistent model reaches.
-        saddle="72,75,80",
+        saddle=_csv(config["measured_loads"]["saddle_pct"]),
         # Not in the data or the abstract available here: the thesis's 64 rpm.
-        kautz_cadence=64.0,
+        kautz_cadence=config["published"]["kautz_cadence_rpm"],
         kautz_source="not in the data or the available abstract; the thesis's 64 rpm",
     shell:
         "python -m cyclimb.app.pipeline measured --mirror {params.mirror} "
@@ -91,11 +90,14 @@ rule constant_power:
     conda:
         CONDA_ENV
     params:
-        # cadence grid [rpm]; section 4.6 heights (Table 4.1 row 5); multiples of
-        # P_ref = 500 N x 0.17 m x 64 rpm (Table 4.1, section 4.5)
-        rpm="40,140,1",
-        saddle="72,75,80,85,90,95,100",
-        factors="0.5,1,2",
+        rpm=_csv(
+            [
+                config["constant_power"]["cadence_rpm"][k]
+                for k in ("start", "stop", "step")
+            ]
+        ),
+        saddle=_csv(config["constant_power"]["saddle_pct"]),
+        factors=_csv(config["constant_power"]["power_factors"]),
     shell:
         "python -m cyclimb.app.pipeline constant-power --model {wildcards.model} "
         "--rpm {params.rpm} --saddle {params.saddle} --power-factors {params.factors} "

@@ -6,7 +6,8 @@ description: >
   next by cyclimb.app.config_check.
 type: object
 additionalProperties: false
-required: [models, n_angles, figures, explore, sweep, uncertainty, published]
+required: [models, n_angles, figures, claims, constant_power, measured_loads, explore, sweep,
+           uncertainty, published]
 definitions:
   rpm: {type: number, exclusiveMinimum: 0, maximum: 300}
   accel: {type: number, minimum: -10, maximum: 10}
@@ -70,6 +71,36 @@ properties:
         type: array
         uniqueItems: true
         items: {type: string, pattern: "^fig[0-9]_[0-9]{2}[a-z]?$"}
+  claims:
+    type: object
+    additionalProperties: false
+    required: [saddle_scan, other_saddle_pct]
+    properties:
+      saddle_scan:
+        type: object
+        additionalProperties: false
+        required: [rpm, saddle_pct]
+        properties:
+          rpm: {$ref: "#/definitions/rpm"}
+          saddle_pct: {type: array, minItems: 1, items: {$ref: "#/definitions/saddle"}}
+      other_saddle_pct: {type: array, items: {$ref: "#/definitions/saddle"}}
+  constant_power:
+    type: object
+    additionalProperties: false
+    required: [cadence_rpm, saddle_pct, power_factors]
+    properties:
+      cadence_rpm: {$ref: "#/definitions/grid"}
+      saddle_pct: {type: array, minItems: 1, items: {$ref: "#/definitions/saddle"}}
+      power_factors:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 100}
+  measured_loads:
+    type: object
+    additionalProperties: false
+    required: [saddle_pct]
+    properties:
+      saddle_pct: {type: array, minItems: 1, items: {$ref: "#/definitions/saddle"}}
   explore:
     type: object
     additionalProperties: false
