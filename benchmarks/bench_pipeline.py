@@ -122,8 +122,9 @@ def bench(root: Path, j: int, extra) -> dict:
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__)
-    p.add_argument("--baseline", default="main",
-                   help="git ref of the code before (default: main, which this branch sits on)")
+    p.add_argument("--baseline", default="94b9d9e",
+                   help="git ref of the code before (default: 94b9d9e, the landing before "
+                        "the issue-14 pipeline work; benchmarks/README.md)")
     p.add_argument("--no-baseline", action="store_true", help="time this checkout only")
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--configfile", help="extra --configfile for every run (e.g. a full-scale one)")
