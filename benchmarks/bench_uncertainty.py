@@ -140,7 +140,7 @@ def main(argv=None):
     p.add_argument("--sizes", type=int, nargs="+", default=[10_000, 100_000, 1_000_000])
     p.add_argument("--baseline", default="63ed751",
                    help="git ref of the code before (default: 63ed751, before the kernel; "
-                        "benchmarks/README.md)")")
+                        "benchmarks/README.md)")
     p.add_argument("--baseline-sizes", type=int, nargs="*", default=[10_000, 100_000])
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--models", nargs="+", default=["consistent"])
