@@ -24,6 +24,7 @@ LAB_SETTINGS := $(VENV)/share/jupyter/lab/settings/overrides.json
 REQUIREMENTS := environment/requirements.txt
 REQUIREMENTS_IN := environment/requirements.in
 REQUIREMENTS_TEST := environment/requirements-test.txt
+REQUIREMENTS_SLURM := environment/requirements-slurm.txt
 TEST_STAMP := $(VENV)/.installed-test
 ENV_YML := environment/environment.yml
 KERNEL := cyclimb
@@ -66,9 +67,9 @@ $(STAMP): $(REQUIREMENTS) pyproject.toml
 	$(BIN)/python -m ipykernel install --sys-prefix --name $(KERNEL) --display-name "Python (cyclimb)"
 	touch $@
 
-# Test-only dependencies (biorbd) on top of the lock; redone when either file or .venv
-# changes, otherwise a no-op.
-$(TEST_STAMP): $(REQUIREMENTS_TEST) $(REQUIREMENTS) $(STAMP)
+# Test-only dependencies (biorbd, and the SLURM executor of requirements-slurm.txt) on top
+# of the lock; redone when one of the files or .venv changes, otherwise a no-op.
+$(TEST_STAMP): $(REQUIREMENTS_TEST) $(REQUIREMENTS_SLURM) $(REQUIREMENTS) $(STAMP)
 	$(BIN)/python -m pip install -r $(REQUIREMENTS_TEST)
 	touch $@
 

@@ -1,5 +1,6 @@
 # Snakemake profile for a SLURM cluster (snakemake-executor-plugin-slurm, pinned in
-# environment/requirements.txt). Use: snakemake --profile profiles/slurm
+# environment/requirements-slurm.txt: pip install -r environment/requirements-slurm.txt;
+# make test installs it). Use: snakemake --profile profiles/slurm
 # Adjust the account/partition to your site (or pass --default-resources on the CLI).
 # On a cluster without an accounting database (no sacct), add
 #   --slurm-status-command squeue

@@ -22,6 +22,7 @@ ENVIRONMENT = ROOT / "environment"
 REQUIREMENTS_IN = ENVIRONMENT / "requirements.in"
 REQUIREMENTS_TXT = ENVIRONMENT / "requirements.txt"
 REQUIREMENTS_TEST = ENVIRONMENT / "requirements-test.txt"
+REQUIREMENTS_SLURM = ENVIRONMENT / "requirements-slurm.txt"
 ENVIRONMENT_YML = ENVIRONMENT / "environment.yml"
 
 # name==version, as pip freeze writes it: no extras, markers, URLs or hashes.
@@ -112,13 +113,16 @@ def test_environment_yml_uses_python_311(environment_yml):
     assert Requirement(f"python{requires}").specifier.contains("3.11")
 
 
-def test_test_requirements_are_pinned_and_held_to_the_lock(lock):
-    # requirements-test.txt (make test): every package pinned, none pinned again over the
-    # lock, and the lock's versions held by "-c requirements.txt".
-    lines = _lines(REQUIREMENTS_TEST)
-    assert "-c requirements.txt" in lines, "requirements-test.txt must be constrained by the lock"
-    pins = _pins([line for line in lines if not line.startswith("-")], REQUIREMENTS_TEST.name)
-    assert "biorbd" in pins
+@pytest.mark.parametrize("path,package", [(REQUIREMENTS_TEST, "biorbd"),
+                                          (REQUIREMENTS_SLURM, "snakemake-executor-plugin-slurm")])
+def test_extra_requirements_are_pinned_and_held_to_the_lock(lock, path, package):
+    # requirements-test.txt (make test) and requirements-slurm.txt (profiles/slurm): every
+    # package pinned, none pinned again over the lock, and the lock's versions held by
+    # "-c requirements.txt".
+    lines = _lines(path)
+    assert "-c requirements.txt" in lines, f"{path.name} must be constrained by the lock"
+    pins = _pins([line for line in lines if not line.startswith("-")], path.name)
+    assert package in pins
     assert not set(pins) & set(lock), "a test requirement is pinned in requirements.txt too"
     for name, version in pins.items():
         try:
@@ -133,3 +137,9 @@ def test_test_requirements_are_pinned_and_held_to_the_lock(lock):
                 continue
             assert canonicalize_name(req.name) in set(lock) | set(pins), (
                 f"{name} needs {req.name}, which neither requirements file pins")
+
+
+def test_make_test_installs_the_slurm_executor_and_the_lock_does_not():
+    assert "-r requirements-slurm.txt" in _lines(REQUIREMENTS_TEST)
+    assert not any(line.startswith("snakemake-executor-plugin-slurm")
+                   for line in _lines(REQUIREMENTS_TXT) + _lines(REQUIREMENTS_IN))

@@ -26,6 +26,8 @@ def test_bad_config_value_is_rejected_before_anything_runs(workdir):
 
 
 def test_slurm_profile_dry_run(workdir):
+    pytest.importorskip("snakemake_executor_plugin_slurm",
+                        reason="pip install -r environment/requirements-slurm.txt")
     proc = snakemake("-n", "--profile", "profiles/slurm", "--configfile", "config/ci.yaml",
                      cwd=workdir)
     assert "sweep" in job_counts(proc.stdout + proc.stderr)
