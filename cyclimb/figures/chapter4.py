@@ -273,7 +273,8 @@ def plot_selection(ax, sel: Selection, *, model_label: str = "", linestyle="-", 
     spec, rows, joints = sel.spec, sel.rows, joints_of(sel.spec)
     line = {"ls": linestyle, **({"color": single_color} if single_color else {})}
     if spec.kind == "moment":
-        label = sel.title + (f", {model_label}" if model_label else "")
+        # with a model label (both models on one axes) the axes title gives the conditions
+        label = model_name(model_label) if model_label else sel.title
         moment_profile(ax, rows, joints[0], label=label, **line)
     elif spec.kind == "components":
         component_profile(ax, rows, joints[0])

@@ -56,10 +56,14 @@ def _plot(ax, sel, model, *, single_axes):
         return
     one_curve = spec.kind == "moment" or (spec.kind == "average_vs_accel"
                                           and len(chapter4.joints_of(spec)) == 1)
+    drawn = len(ax.lines)
     chapter4.plot_selection(ax, sel, model_label=model,
                             linestyle=chapter4.MODEL_LINE[model] if single_axes else "-",
                             colors=JOINT_COLOR,
                             single_color=MODEL_COLOR[model] if one_curve else None)
+    if single_axes and chapter4.MODEL_LINE[model] != "-":
+        for line in ax.lines[drawn:]:  # dashed over solid: where the models agree, both show
+            line.set_zorder(2.5)
 
 
 def _panel_legend(axes) -> None:
