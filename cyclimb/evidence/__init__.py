@@ -1,7 +1,9 @@
 """Layer 3, evidence: tables to verdicts.
 
-The claims ledger and its checks (:mod:`~cyclimb.evidence.claims`,
-:mod:`~cyclimb.evidence.claims_checks`), the statistics of Tables 3.1-3.6
+The claims ledger and its checks (:mod:`~cyclimb.evidence.claims`; the catalogue
+:mod:`~cyclimb.evidence.claims_checks` of the checks in
+:mod:`~cyclimb.evidence.profile_checks` and :mod:`~cyclimb.evidence.average_checks`, which
+read :mod:`~cyclimb.evidence.claim_tables`), the statistics of Tables 3.1-3.6
 (:mod:`~cyclimb.evidence.stats`, :mod:`~cyclimb.evidence.stats_ordinal`), digitised
 reference curves and their comparison (:mod:`~cyclimb.evidence.reference`,
 :mod:`~cyclimb.evidence.digitise`), published values and their rules

@@ -2,8 +2,10 @@
 
 ``data/claims.csv`` lists the claims with their criteria, written before anything was
 computed. This module holds the criterion language, :func:`evaluate` and :func:`summary`. The
-checks, which pick curves out of the pipeline's tables, are in
-:mod:`cyclimb.evidence.claims_checks`; the curve features they compute (peak angle,
+checks, which pick curves out of the pipeline's tables, are catalogued in
+:mod:`cyclimb.evidence.claims_checks` (profile shapes in
+:mod:`~cyclimb.evidence.profile_checks`, averages in :mod:`~cyclimb.evidence.average_checks`);
+the curve features they compute (peak angle,
 circular zero crossings, crossing cadence, straight-line fit, shape tests) in
 :mod:`cyclimb.evidence.curve_features`.
 
