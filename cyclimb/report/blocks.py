@@ -124,6 +124,12 @@ def ref(label: str, text: str) -> dict:
     return {"ref": label, "text": text}
 
 
+def config_source_names(files) -> list[str]:
+    """A build's config sources in words, in merge order (``"--config"``: the command line)."""
+    return ["values given with --config on the command line" if f == "--config" else str(f)
+            for f in files]
+
+
 def math_span(latex: str) -> dict:
     return {"math": latex}
 

@@ -22,7 +22,7 @@ from cyclimb.report import colophon as colophon_mod
 from cyclimb.report import render as render
 
 from . import verdicts
-from .blocks import Context, bullets, heading, page, para, table
+from .blocks import Context, bullets, config_source_names, heading, page, para, table
 from .pages_claims import claims_page
 from .pages_figures import family_pages, figure_blocks, figure_table
 from .pages_front import summary_page
@@ -86,10 +86,14 @@ def _labels(pages: list[dict]) -> set[str]:
     return out
 
 
+#: Pages every report gets after `collect` (`build_sources` adds the colophon last).
+ALWAYS_LABELS = ("colophon",)
+
+
 def unlink_missing(pages: list[dict]) -> None:
     """A link to a page or anchor this report does not have becomes plain text (a figure
     family the pipeline has not drawn, say), so the book never links to nothing."""
-    labels = _labels(pages)
+    labels = set(_labels(pages)) | set(ALWAYS_LABELS)
 
     def fix(spans):
         return [s["text"] if isinstance(s, dict) and "ref" in s and s["ref"] not in labels
@@ -151,8 +155,7 @@ def collect(root: str | os.PathLike, *, config: Mapping | None = None,
 
 def config_blocks(col: colophon_mod.Colophon) -> list[dict]:
     """Which configuration built the report: its sources in order, then its values."""
-    names = [("values given with --config on the command line" if f == "--config" else f)
-             for f in col.config_files]
+    names = config_source_names(col.config_files)
     if not col.config_given:
         lead = [para("No configuration was passed to this build (it was not run by the "
                      "pipeline's report rule), so this is "

@@ -16,7 +16,17 @@ import numpy as np
 import pandas as pd
 
 from . import verdicts as vd
-from .blocks import Context, bullets, heading, image_figure, page, para, ref, table
+from .blocks import (
+    Context,
+    bullets,
+    config_source_names,
+    heading,
+    image_figure,
+    page,
+    para,
+    ref,
+    table,
+)
 
 #: Claims behind the headline findings (ids of ``data/claims.csv``).
 OPTIMUM_CLAIMS = ("C4.5-02", "C4.5-03", "C4.5-06")  # knee at 50 rpm, hip at 64, optimum
@@ -195,6 +205,11 @@ def summary_page(ctx: Context) -> dict:
         blocks.append(table(ctx, counts, "Claims per verdict", label="tab-claim-counts",
                             source="results/claims/claims_results.csv",
                             widths=[2, *[1] * len(models)]))
+    names = config_source_names(ctx.config_files)
+    blocks.append(para(
+        ("Built with " + ", then ".join(names) + ". " if names else
+         "Built without a configuration file. "),
+        ref("colophon", "The colophon shows the configuration, commit and versions.")))
     blocks.append(heading("Glossary", "sec-glossary"))
     blocks.append(para("What the verdicts mean (criteria: data/claims_README.md):"))
     blocks.append(bullets([f"{word}: {meaning}" for word, meaning in vd.GLOSSARY.items()]))

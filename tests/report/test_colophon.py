@@ -74,6 +74,17 @@ def test_report_step_shows_the_configuration_it_was_given(checkout, tmp_path):
     _, ctx = report.collect(checkout, config=EFFECTIVE, config_files=FILES)
     assert ctx.config["figures"]["saddle_pct"] == 75 and ctx.config_given
     assert ctx.config_files == tuple(FILES)
+    # the first page says which files built it, in order, and points to the colophon
+    pages = json.loads((src / "report.json").read_text(encoding="utf-8").replace(
+        "\\u200b", "").replace("\u200b", ""))["pages"]
+    front = next(p for p in pages if p["label"] == "index")
+    built = [b for b in _blocks(front, "para") if any(
+        isinstance(s, str) and s.startswith("Built with") for s in b["spans"])]
+    assert built and built[0]["spans"][0] == (
+        "Built with config/config.yaml, then config/ci.yaml, then values given with --config "
+        "on the command line. ")
+    assert built[0]["spans"][1] == {"ref": "colophon", "text": (
+        "The colophon shows the configuration, commit and versions.")}
 
 
 def test_report_step_rejects_a_config_that_is_not_a_mapping(checkout, tmp_path, capsys):
