@@ -185,21 +185,10 @@ def _uq_inputs(name) -> tuple[dict, dict]:
 def _sampled_options(model, choices, fixed) -> list:
     """Resolved options of ``model`` over the sampled choices of the options that move the
     reachable range (saddle reading, foot reference, printed quadratic constant)."""
-    import itertools
-
-    from cyclimb.model.params import OPTION_CHOICES, Options
+    from cyclimb.model.params import option_grid
 
     names = ("saddle_definition", "foot_reference", "quadratic_constant")
-    values = [(fixed[n],) if n in fixed else choices.get(n, OPTION_CHOICES[n]) for n in names]
-    out = []
-    for combo in itertools.product(*values):
-        try:
-            opts = Options(**dict(zip(names, combo, strict=True))).resolve(model)
-        except ValueError:  # fixed by the printed equations
-            continue
-        if opts not in out:
-            out.append(opts)
-    return out
+    return option_grid(model, names, {**choices, **{n: (v,) for n, v in fixed.items()}})
 
 
 def _check_sobol_height(config, reach) -> None:

@@ -342,15 +342,17 @@ def check_n_angles(n_angles) -> int:
     return int(n_angles)
 
 
-def option_grid(model: str, names) -> list[Options]:
+def option_grid(model: str, names, choices=None) -> list[Options]:
     """Every distinct resolved ``Options`` of ``model`` over the option ``names``.
 
+    ``choices`` maps a name to the values to take (default: all of `OPTION_CHOICES`).
     Values the printed equations fix are skipped (``resolve`` refuses them).
     """
     import itertools
 
+    choices = choices or {}
     out = []
-    for values in itertools.product(*(OPTION_CHOICES[n] for n in names)):
+    for values in itertools.product(*(choices.get(n, OPTION_CHOICES[n]) for n in names)):
         try:
             opts = Options(**dict(zip(names, values, strict=True))).resolve(model)
         except ValueError:  # fixed by the printed equations

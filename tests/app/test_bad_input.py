@@ -6,8 +6,6 @@ point ``CYCLIMB_DATA`` at a copy of ``data/`` with one cell or row spoiled. A fe
 the installed ``cyclimb`` script, which must print no warning either.
 """
 
-import contextlib
-import io as _io
 import shutil
 import subprocess
 import sys
@@ -17,6 +15,7 @@ import pytest
 
 from cyclimb import io
 from cyclimb.app.cli import main
+from tests.app.capture import run_main
 
 NUMERIC_FLAGS = ["--rpm", "--accel", "--saddle", "--mu", "--height", "--mass", "--force",
                  "--crank", "--hip-offset", "--angles"]
@@ -24,13 +23,7 @@ NEVER_VALID = ["1e308", "nan", "inf", "-inf", "abc", ""]
 
 
 def run(argv):
-    out, err = _io.StringIO(), _io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        try:
-            code = main(argv)
-        except SystemExit as exc:  # argparse errors
-            code = exc.code
-    return code, out.getvalue(), err.getvalue()
+    return run_main(main, argv)
 
 
 def assert_rejected(argv, *words):

@@ -6,9 +6,7 @@ exit with status 2, print one stderr line naming the input, print no traceback, 
 the output file as it was (absent, or unchanged when it already existed).
 """
 
-import contextlib
 import hashlib
-import io as _io
 import subprocess
 import sys
 from pathlib import Path
@@ -19,17 +17,12 @@ import pytest
 
 from cyclimb.app.digitise import build_parser, main_digitise
 from cyclimb.evidence.reference import load_curve
+from tests.app.capture import run_main
 from tests.evidence.test_digitise import SINE_YLIM, XLIM, draw, sine
 
 
 def run(argv):
-    out, err = _io.StringIO(), _io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        try:
-            code = main_digitise(argv)
-        except SystemExit as exc:  # argparse errors
-            code = exc.code
-    return code, out.getvalue(), err.getvalue()
+    return run_main(main_digitise, argv)
 
 
 def metadata_args(out, date="2024-01-02"):
