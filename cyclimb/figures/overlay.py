@@ -70,12 +70,8 @@ def _panel_legend(axes) -> None:
     """One legend for side-by-side panels, right of the last one: every panel draws the same
     curves (its title names the model), and a legend inside an axes covers some of them."""
     drawn = [ax for ax in axes if ax.lines]
-    if not drawn:
-        return
-    handles, labels = drawn[-1].get_legend_handles_labels()
-    if handles:
-        axes[-1].legend(handles, labels, loc="upper left", bbox_to_anchor=(1.02, 1.0),
-                        borderaxespad=0.0, fontsize="x-small")
+    if drawn:
+        legend_outside(axes[-1], entries_from=drawn[-1], fontsize="x-small")
 
 
 def _status(selections) -> str:

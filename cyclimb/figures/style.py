@@ -71,13 +71,16 @@ def model_name(model: str) -> str:
     return f"{model} model"
 
 
-def legend_outside(ax: Axes, *, title: str | None = None, ncol: int = 1, **kw):
+def legend_outside(ax: Axes, *, title: str | None = None, ncol: int = 1,
+                   entries_from: Axes | None = None, **kw):
     """Legend to the right of the axes, so it never covers a curve.
 
+    ``entries_from``: the axes whose labelled curves it lists (default ``ax``), e.g. one
+    legend beside the last of several panels that draw the same curves.
     ``savefig.bbox: tight`` widens the saved figure to hold it. Returns the legend
-    (None when the axes has nothing labelled).
+    (None when nothing is labelled).
     """
-    handles, labels = ax.get_legend_handles_labels()
+    handles, labels = (entries_from or ax).get_legend_handles_labels()
     if not handles:
         return None
     return ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.02, 1.0),
