@@ -15,6 +15,7 @@ ONLY = config["figures"].get("only", [])
 # figures.formats (optional, default png): the files each figure is written as. The report
 # shows the PNGs; config/full.yaml adds PDF vector copies.
 FORMATS = config["figures"].get("formats", ["png"])
+FORMATS_ARG = ",".join(FORMATS)  # as the figure steps take it: png,pdf
 # Figure ids per notebook, read from the registry (cyclimb.figures.registry validates it;
 # reading the CSV here keeps Snakemake's start-up free of matplotlib). REGISTERED holds
 # every id; FIGURES the ids figures.only keeps (notebooks that draw a fixed set, subjects

@@ -37,7 +37,7 @@ for _family in FAMILIES:
             friction=config["figures"]["friction_coeff"],
             only=",".join(FIGURES[_family]) if ONLY else "",  # the declared outputs
             compare=",".join(MODELS),
-            formats=",".join(FORMATS),
+            formats=FORMATS_ARG,
         shell:
             papermill(
                 "-p family {params.family} -p model {wildcards.model} "
@@ -85,7 +85,7 @@ for _family in OVERLAY_FAMILIES:
             only=",".join(THESIS_FIGURES[_family]),
             sweeps=lambda wc, input: os.path.dirname(input.friction),
             out_dir=lambda wc, output: os.path.dirname(output.figs[0]),
-            formats=",".join(FORMATS),
+            formats=FORMATS_ARG,
         shell:
             "python -m cyclimb.app.pipeline overlay --family {params.family} "
             "--models {params.models} --sweeps-dir {params.sweeps:q} --saddle {params.saddle} "

@@ -48,7 +48,7 @@ rule report_figures:
         CONDA_ENV
     params:
         out_dir=lambda wildcards, output: os.path.dirname(output.figs[0]),
-        formats=",".join(FORMATS),
+        formats=FORMATS_ARG,
         saddle=config["figures"]["saddle_pct"],
         # 60 deg: every segment and angle of Fig 3.4 is distinct; 75 %: the thesis's most
         # favourable height (section 4.10), reachable under both models

@@ -57,7 +57,7 @@ rule subjects:
     params:
         out_dir=lambda wc, output: folder(output.tables[0]),
         fig_dir=lambda wc, output: folder(output.figs[0]),
-        formats=",".join(FORMATS),
+        formats=FORMATS_ARG,
     shell:
         papermill(
             "-p responses_csv {input.responses:q} "

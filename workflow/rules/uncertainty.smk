@@ -115,7 +115,7 @@ rule uncertainty:
         fig_dir=lambda wc, output: folder(output.figs[0]),
         models=",".join(UQ["models"]),
         saddle=",".join(str(s) for s in UQ["conditions"]["saddle_pct"]),
-        formats=",".join(FORMATS),
+        formats=FORMATS_ARG,
     shell:
         papermill(
             "-p uq_dir {params.uq_dir:q} -p sweeps_dir {params.sweeps_dir:q} "

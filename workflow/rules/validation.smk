@@ -154,7 +154,7 @@ rule validation:
         saddle=config["figures"]["saddle_pct"],
         accel=config["figures"]["accel_m_s2"],
         friction=config["figures"]["friction_coeff"],
-        formats=",".join(FORMATS),
+        formats=FORMATS_ARG,
     shell:
         papermill(
             "-p model {wildcards.model} -p profiles_csv {input.profiles:q} "
