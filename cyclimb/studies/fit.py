@@ -1,7 +1,11 @@
 """``cyclimb fit``: one rider's reach, joint moments and bike-fit rules (thesis chapter 5).
 
 For a rider of height ``H`` [m] and mass ``M_R`` [kg] (and optionally the inseam [m]) it
-reports, for each use (recreation, rehabilitation, competition):
+opens with a summary under each model's default reading (:func:`summary`): the saddle
+height in millimetres, bottom-bracket centre to saddle top along the seat tube
+(:func:`saddle_mm`), for the thesis's recommendations, the knee-flexion rules and the
+inseam rules, and warns about an inseam implausible for the height (:func:`inseam_warning`).
+Behind ``--all-readings`` it reports, for each use (recreation, rehabilitation, competition):
 
 - the reachable saddle heights [% of L = l_f + l_s + l_t] under each model and each option
   that changes the geometry (``saddle_definition``, ``foot_reference``, ``knee_branch``);
@@ -20,6 +24,7 @@ This is a research model, not medical advice.
 
 from __future__ import annotations
 
+import textwrap
 from dataclasses import dataclass
 
 import numpy as np
@@ -161,6 +166,142 @@ def _overlap(a, b):
     return a is not None and b is not None and a[0] <= b[1] and b[0] <= a[1]
 
 
+#: Tolerance of the inseam plausibility check [fraction]: an inseam further than this from
+#: the hip-to-ankle length l_t + l_s of the rider's height warns (a screening band, not a
+#: population percentile).
+INSEAM_TOLERANCE = 0.15
+#: Knee-flexion rules shown in the summary (the full matrix shows every rule).
+SUMMARY_FLEXION_RULES = ("knee_flexion_holmes1994", "knee_flexion_bini2011")
+#: How the summary names a reading of saddle height (the thesis's words and section).
+READING_WORDS = {
+    "vertical": "the vertical hip to crank-axis distance, Table 4.1",
+    "hypotenuse": "the straight hip to crank-axis line, section 3.1.7",
+    "hip_to_pedal": "hip to pedal surface with the crank at 6 o'clock, section 3.1.7",
+}
+#: How the summary names an inseam rule.
+INSEAM_RULE_WORDS = {
+    "inseam_lemond1987": "LeMond (0.883 x inseam, bottom-bracket centre to saddle top)",
+    "inseam_hamley_thomas1967": "Hamley & Thomas (1.09 x inseam, saddle top to pedal spindle)",
+}
+
+
+def saddle_mm(saddle_pct, *, opts: Options, rider, bike):
+    """Bottom-bracket centre to saddle top along the seat tube [mm] of a saddle height.
+
+    The model puts the hip joint at the saddle top, at (l_x, l_y) from the crank axis
+    (eq. 3.17; Table 4.1 rows 4-5), and the seat tube runs from the crank axis through it,
+    so the distance is ``d = sqrt(l_x^2 + l_y^2)`` with l_y from
+    :func:`cyclimb.model.reach.hip_height_or_nan` under ``opts.saddle_definition``.
+
+    Parameters
+    ----------
+    saddle_pct : array_like
+        Saddle height [% of L = l_f + l_s + l_t] (eq. 3.117).
+
+    Returns
+    -------
+    ndarray
+        d [mm]; NaN where the reading puts the hip below the crank axis.
+    """
+    L = model_mod.geometry(rider, bike, opts).L
+    l_y = reach.hip_height_or_nan(saddle_pct, L=L, l_x=bike.l_x, l_c=bike.l_c,
+                                  saddle_definition=opts.saddle_definition)
+    return 1000.0 * np.hypot(bike.l_x, l_y)
+
+
+def inseam_reference(height):
+    """Hip-to-ankle length l_t + l_s [m] of a rider of height ``height`` [m], the length the
+    inseam (floor to crotch) is checked against, and its source.
+
+    Fractions of height from ``data/drillis_contini_lengths.csv`` (Drillis & Contini 1966,
+    thesis eqs 3.113-3.114: thigh 0.245 H, shank 0.246 H).
+    """
+    t = io.read_csv("drillis_contini_lengths.csv").set_index("segment")
+    fraction = float(t.loc["thigh", "length_fraction_of_height"]
+                     + t.loc["shank", "length_fraction_of_height"])
+    return fraction * height, fraction
+
+
+def inseam_warning(height, inseam):
+    """A warning (str) when ``inseam`` [m] is implausible for ``height`` [m], else None.
+
+    Plausible: within :data:`INSEAM_TOLERANCE` of the hip-to-ankle length l_t + l_s =
+    0.491 H (Drillis & Contini 1966; :func:`inseam_reference`). A standing rider's crotch
+    sits near the hip joint and the floor near the ankle, so the inseam is close to that
+    length (0.84 m for 1.80 m is 0.467 H).
+    """
+    if inseam is None:
+        return None
+    ref, fraction = inseam_reference(height)
+    lo, hi = (1 - INSEAM_TOLERANCE) * ref, (1 + INSEAM_TOLERANCE) * ref
+    if lo <= inseam <= hi:
+        return None
+    return (f"--inseam {inseam:g} m is implausible for --height {height:g} m: expected "
+            f"{lo:.2f}-{hi:.2f} m, the thigh + shank length {fraction:.3f} H = {ref:.3f} m "
+            f"(Drillis & Contini 1966, data/drillis_contini_lengths.csv) "
+            f"+/- {100 * INSEAM_TOLERANCE:.0f} %; check the measurement (floor to crotch, "
+            "standing, barefoot)")
+
+
+def _mm_range(pcts, *, opts, rider, bike):
+    mm = saddle_mm(np.asarray(pcts, dtype=float), opts=opts, rider=rider, bike=bike)
+    return [None if np.isnan(v) else round(float(v), 1) for v in mm]
+
+
+def summary(height, mass, *, inseam=None, uses=USES) -> dict:
+    """The one-screen answer of ``cyclimb fit``: each model's default reading in millimetres.
+
+    For each model (its default options, :class:`cyclimb.model.params.Options`): the
+    reachable saddle heights, the thesis's recommended heights per use, and the heights
+    giving the knee-flexion rules at bottom dead centre, each as % of L and as the
+    bottom-bracket centre to saddle top distance along the seat tube [mm]
+    (:func:`saddle_mm`); and the inseam rules in millimetres (rider measures, the same for
+    both models).
+    """
+    rider = with_values(thesis_rider(), H=height, M_R=mass)
+    bike = thesis_bike()
+    table = rules()
+    models = []
+    for model in MODELS:
+        opts = Options().resolve(model)
+        rng = model_mod.reachable_saddle(model, opts, rider, bike)
+        row = {"model": model, "saddle_definition": opts.saddle_definition,
+               "foot_reference": opts.foot_reference or "horizontal",
+               "knee_branch": opts.knee_branch,
+               "reachable_pct": [list(iv) for iv in rng.intervals],
+               "reachable_mm": [_mm_range(iv, opts=opts, rider=rider, bike=bike)
+                                for iv in rng.intervals],
+               "thesis": [], "knee_flexion": []}
+        for use in uses:
+            lo, hi = recommendation(use).saddle_pct
+            row["thesis"].append({"use": use, "saddle_pct": [lo, hi],
+                                  "saddle_mm": _mm_range([lo, hi], opts=opts, rider=rider,
+                                                         bike=bike),
+                                  "reachable": [bool(rng.contains(lo)),
+                                                bool(rng.contains(hi))]})
+        for rule_id in SUMMARY_FLEXION_RULES:
+            rule = table.loc[rule_id]
+            r = pct_for_flexion(rule["low"], rule["high"], opts=opts, rider=rider, bike=bike)
+            row["knee_flexion"].append({
+                "rule_id": rule_id, "knee_flexion_deg": [float(rule["low"]),
+                                                         float(rule["high"])],
+                "saddle_pct": None if r is None else [round(r[0], 2), round(r[1], 2)],
+                "saddle_mm": None if r is None else _mm_range(r, opts=opts, rider=rider,
+                                                              bike=bike),
+                "reachable": None if r is None else bool(rng.contains(r[0])
+                                                         and rng.contains(r[1]))})
+        models.append(row)
+    inseam_rows = []
+    for rule_id, rule in table[table["kind"] == "inseam_ratio"].iterrows():
+        d = None if inseam is None else inseam_distance(rule, inseam, bike.l_c)
+        inseam_rows.append({"rule_id": rule_id, "ratio": float(rule["low"]),
+                            "quantity": rule["quantity"],
+                            "bb_to_saddle_mm": None if d is None else round(1000 * d, 1)})
+    return {"crank_length_mm": round(1000 * bike.l_c, 1),
+            "hip_offset_mm": round(1000 * bike.l_x, 1),
+            "models": models, "inseam_rules": inseam_rows}
+
+
 def analyse(height, mass, *, inseam=None, uses=USES) -> dict:
     """Everything ``cyclimb fit`` reports, as a JSON-ready dict with stable keys.
 
@@ -190,6 +331,8 @@ def analyse(height, mass, *, inseam=None, uses=USES) -> dict:
                   "foot_m": round(float(seg0.l_f), 6),
                   "source": "eqs 3.113-3.117 (Drillis & Contini 1966); bike: Table 4.1"},
         "disclaimer": DISCLAIMER,
+        "warnings": [w for w in (inseam_warning(height, inseam),) if w],
+        "summary": summary(height, mass, inseam=inseam, uses=uses),
         "reach": [{k: v for k, v in c.items() if not k.startswith("_")} for c in configs],
         "uses": [],
     }
@@ -291,17 +434,122 @@ def check_rider(height, mass, inseam):
                              f"--height {height:g} m")
 
 
-def render(result: dict) -> str:
-    """Plain-text report of :func:`analyse`."""
+def _mm_text(mm):
+    lo, hi = mm
+    if lo is None or hi is None:
+        return "none"
+    return f"{lo:.0f} mm" if round(lo) == round(hi) else f"{lo:.0f}-{hi:.0f} mm"
+
+
+def _pct_text(pct):
+    lo, hi = pct
+    return f"{lo:g} %" if lo == hi else f"{lo:g}-{hi:g} %"
+
+
+def _summary_lines(result) -> list[str]:
+    s = result["summary"]
+    r = result["rider"]
+    lines = ["Saddle height, bottom-bracket centre to saddle top along the seat tube [mm]",
+             f"(crank {s['crank_length_mm']:.0f} mm; the model's hip joint sits at the saddle "
+             f"top, {s['hip_offset_mm']:.0f} mm ahead of the crank axis, Table 4.1; "
+             f"lower-limb length L = foot + shank + thigh = {r['lower_limb_length_m']:.3f} m, "
+             "eq. 3.117):"]
+    for m in s["models"]:
+        reach_mm = ", ".join(_mm_text(iv) for iv in m["reachable_mm"]) or "nowhere"
+        reach_pct = ", ".join(f"{a:.2f}-{b:.2f} %" for a, b in m["reachable_pct"])
+        top = m["reachable_pct"][-1][1] if m["reachable_pct"] else None
+        lines += ["", f"  {m['model'].capitalize()} model; its default reading of saddle height: "
+                      f"{READING_WORDS[m['saddle_definition']]}",
+                  f"    {'the leg reaches the pedal all round':<50}{reach_mm} "
+                  f"({reach_pct} of L)"]
+        groups = {}
+        for t in m["thesis"]:
+            groups.setdefault(tuple(t["saddle_pct"]), []).append(t)
+        for pct, ts in groups.items():
+            label = f"thesis, {' and '.join(t['use'] for t in ts)} ({_pct_text(pct)})"
+            note = ""
+            if not all(ts[0]["reachable"]):
+                note = (f" (the leg cannot reach the pedal all round above {top:.2f} %)"
+                        if top is not None and pct[0] <= top else
+                        " (the leg cannot reach the pedal all round there)")
+            lines.append(f"    {label:<50}{_mm_text(ts[0]['saddle_mm'])}{note}")
+        for k in m["knee_flexion"]:
+            lo, hi = k["knee_flexion_deg"]
+            label = f"knee flexion {lo:g}-{hi:g} deg, crank at 6 o'clock"
+            if k["saddle_mm"] is None:
+                val = "no saddle height gives it"
+            else:
+                val = f"{_mm_text(k['saddle_mm'])} ({_pct_text(k['saddle_pct'])})"
+                if not k["reachable"]:
+                    val += ", but the leg cannot reach the pedal all round there"
+            lines.append(f"    {label:<50}{val}")
+    lines += ["", "  Inseam rules (from the inseam alone; the same for both models):"]
+    order = list(INSEAM_RULE_WORDS)
+    for row in sorted(s["inseam_rules"], key=lambda x: order.index(x["rule_id"])
+                      if x["rule_id"] in order else len(order)):
+        words = INSEAM_RULE_WORDS.get(row["rule_id"], row["rule_id"])
+        if row["bb_to_saddle_mm"] is None:
+            val = "needs --inseam"
+        else:
+            val = f"{row['bb_to_saddle_mm']:.0f} mm"
+            if row["quantity"] == "saddle_to_pedal_over_inseam":
+                val += (f" ({1000 * row['ratio'] * r['inseam_m']:.0f} mm to the pedal "
+                        f"spindle minus the {s['crank_length_mm']:.0f} mm crank)")
+        lines.append(f"    {words}: {val}")
+    foot_mm = r["foot_m"] * 1000
+    lines += ["", f"  The model's foot runs from the pedal to the ankle ({foot_mm:.0f} mm, "
+              "0.153 H, eq. 3.115), longer than a rider's ankle sits above the pedal, so its "
+              "knee-flexion heights lie above what the same flexion needs on a real bicycle."]
+    return lines
+
+
+def _moment_lines(result) -> list[str]:
+    """Mean |M| under each model's default reading, only where the leg reaches."""
+    by_model = {m["model"]: m for m in result["summary"]["models"]}
+    lines = ["", "Joint moments (the turning effect the muscles must supply about ankle, knee "
+             "and hip), mean magnitude over one revolution [N m], default readings "
+             "(section 4.1 average):"]
+    for u in result["uses"]:
+        t = u["thesis"]
+        cad = (f"{t['cadence_rpm']:g} rpm" if t["cadence_stated"] else
+               f"{t['cadence_rpm']:g} rpm (the thesis states no crank speed for it; the "
+               "recreation value)")
+        lines.append(f"  {u['use']}: {cad}, {t['accel_m_s2']:g} m/s^2")
+        for m in u["moments"]:
+            summ = by_model[m["model"]]
+            th = next(x for x in summ["thesis"] if x["use"] == u["use"])
+            mm = th["saddle_mm"][th["saddle_pct"].index(m["saddle_pct"])]
+            where = f"{m['saddle_pct']:>5g} % ({mm:.0f} mm)" if mm is not None else (
+                f"{m['saddle_pct']:>5g} %")
+            if m["reachable"]:
+                vals = "  ".join(f"{j} {m[f'{j}_mean_abs_Nm']:7.2f}"
+                                 for j in ("ankle", "knee", "hip"))
+            else:
+                vals = "not computed: the leg cannot reach the pedal all round there"
+            lines.append(f"    {m['model']:<11}{where:<20}{vals}")
+    return lines
+
+
+def render(result: dict, *, all_readings: bool = False) -> str:
+    """Plain-text report of :func:`analyse`: the millimetre summary and the moments under
+    each model's default reading first; with ``all_readings`` every reading's reach,
+    knee flexion and rule verdicts after it."""
     r = result["rider"]
     ins = f"{r['inseam_m']:g} m" if r["inseam_m"] is not None else "not given"
-    lines = [f"cyclimb fit: rider H = {r['height_m']:g} m, M_R = {r['mass_kg']:g} kg, "
-             f"inseam {ins}", result["disclaimer"], "",
-             f"Lower-limb length L = l_f + l_s + l_t = {r['lower_limb_length_m']:.3f} m "
-             f"(thigh {r['thigh_m']:.3f}, shank {r['shank_m']:.3f}, foot {r['foot_m']:.3f} m; "
-             f"{r['source']}).", "",
-             "Reachable saddle height [% of L] (the linkage closes at all 72 crank angles, "
-             "section 3.1.7):"]
+    lines = [f"cyclimb fit: rider height {r['height_m']:g} m, mass {r['mass_kg']:g} kg, "
+             f"inseam {ins}", result["disclaimer"]]
+    lines += [f"Warning: {w}" for w in result["warnings"]]
+    lines += [""] + _summary_lines(result) + _moment_lines(result)
+    if not all_readings:
+        lines += ["", "Every other reading of saddle height, foot angle and knee branch, with "
+                  "each rule's verdict: add --all-readings."]
+        return _wrap(lines)
+    lines += ["", "== Every reading ==",
+              f"Lower-limb length L = l_f + l_s + l_t = {r['lower_limb_length_m']:.3f} m "
+              f"(thigh {r['thigh_m']:.3f}, shank {r['shank_m']:.3f}, foot {r['foot_m']:.3f} m; "
+              f"{r['source']}).", "",
+              "Reachable saddle height [% of L] (the linkage closes at all 72 crank angles, "
+              "section 3.1.7):"]
     head = f"  {'model':<11}{'saddle_def':<14}{'foot_ref':<12}{'knee':<6}"
     lines.append(head + "reachable")
     for c in result["reach"]:
@@ -317,18 +565,21 @@ def render(result: dict) -> str:
         lines += ["", f"== Use: {u['use']} ==",
                   f"Thesis recommends: {cad}, saddle {lo:g}-{hi:g} % of L, "
                   f"{t['accel_m_s2']:g} m/s^2 ({'; '.join(dict.fromkeys(t['sources']))})."]
-        bad = [f"{c['model']}/{c['saddle_definition']}/{c['foot_reference']}"
-               for c in u["recommended_reachable"] if not c["recommended_reachable"]]
+        bad = []
+        for c in u["recommended_reachable"]:
+            if c["recommended_reachable"]:
+                continue
+            heights = [f"{f['saddle_pct']:g} %" for f in u["knee_flexion_at_thesis_heights"]
+                       if (f["model"], f["saddle_definition"], f["foot_reference"],
+                           f["knee_branch"]) == (c["model"], c["saddle_definition"],
+                                                 c["foot_reference"], c["knee_branch"])
+                       and not f["reachable"]]
+            bad.append(f"{c['model']}/{c['saddle_definition']}/{c['foot_reference']} at "
+                       f"{' and '.join(heights)}")
         bad = list(dict.fromkeys(bad))
         if bad:
-            lines.append(f"  NOT REACHABLE ({lo:g}-{hi:g} %) under: {', '.join(bad)} "
-                         "(the linkage cannot close there; no moments for those).")
-        lines.append(f"Mean |M| over one revolution [N m] at {t['cadence_rpm']:g} rpm, "
-                     f"{t['accel_m_s2']:g} m/s^2, model defaults (section 4.1 average):")
-        for m in u["moments"]:
-            vals = ("unreachable" if not m["reachable"] else "  ".join(
-                f"{j} {m[f'{j}_mean_abs_Nm']:7.2f}" for j in ("ankle", "knee", "hip")))
-            lines.append(f"  {m['model']:<11}{m['saddle_pct']:>5g} %   {vals}")
+            lines.append(f"  The leg cannot reach the pedal all round under: {'; '.join(bad)} "
+                         "(no moments there).")
         lines.append("Knee flexion at bottom dead centre in the model [deg] at the thesis heights:")
         seen = set()
         for f in u["knee_flexion_at_thesis_heights"]:
@@ -363,4 +614,15 @@ def render(result: dict) -> str:
               "is the pedal-to-ankle segment l_f = 0.153 H, so its angles are the model's, not "
               "a rider's. Inseam rules assume the seat tube runs from the crank axis through "
               "the hip (data/bikefit_rules_README.md). " + result["disclaimer"]]
-    return "\n".join(lines) + "\n"
+    return _wrap(lines)
+
+
+def _wrap(lines, width=100) -> str:
+    """Lines joined, each longer than ``width`` wrapped under its own indent."""
+    out = []
+    for line in lines:
+        indent = " " * (len(line) - len(line.lstrip()))
+        out.extend(textwrap.wrap(line, width, initial_indent="", subsequent_indent=indent + "  ",
+                                 break_on_hyphens=False) or [""] if len(line) > width
+                   else [line])
+    return "\n".join(out) + "\n"
