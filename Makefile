@@ -44,7 +44,8 @@ CHECK_PYTHON = $(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11
 # running it, make removes a lock that no process in this folder holds any more
 # (cyclimb.app.unlock: `snakemake --unlock`, or a message naming the processes still
 # running and the command that stops them), and --rerun-incomplete runs the interrupted
-# jobs again.
+# jobs again. It first checks the config files (config/config.yaml and each --configfile of
+# SNAKEMAKE_ARGS): a missing, empty, broken or non-mapping one stops make with one line.
 SNAKEMAKE := $(BIN)/snakemake --rerun-incomplete
 UNLOCK_STALE := $(BIN)/python -m cyclimb.app.unlock --snakemake $(BIN)/snakemake $(SNAKEMAKE_ARGS)
 
@@ -89,6 +90,7 @@ report: $(STAMP) ## rebuild the HTML and PDF report (only what changed is rebuil
 	$(SNAKEMAKE) -j$(JOBS) report $(SNAKEMAKE_ARGS)
 
 dry-run: $(STAMP) ## show what the pipeline would run (snakemake -n)
+	@$(BIN)/python -m cyclimb.app.config_check $(SNAKEMAKE_ARGS)
 	$(SNAKEMAKE) -n -j$(JOBS) $(SNAKEMAKE_ARGS)
 
 lint: $(STAMP) ## ruff, snakemake --lint and snakefmt --check (runs all three, fails if any fails)

@@ -10,6 +10,17 @@ from snakemake.utils import min_version
 min_version("9.0")
 
 
+# A missing, empty, broken or non-mapping config file stops here with one line naming it
+# (Snakemake itself checks the --configfile files first, without naming them; `make` checks
+# those too, cyclimb.app.unlock).
+from cyclimb.app import config_check
+
+try:
+    config_check.check_config_files()
+except config_check.ConfigError as err:
+    sys.exit(f"error: {err}")
+
+
 configfile: "config/config.yaml"
 
 
@@ -21,8 +32,6 @@ os.environ.update(
 
 # Types (nested --config values arrive as strings), the schema, then what a schema cannot
 # check (cyclimb.app.config_check); a bad value stops here with one line naming it.
-from cyclimb.app import config_check
-
 try:
     config_check.load(config, "workflow/schemas/config.schema.yaml", "data/figures.csv")
 except config_check.ConfigError as err:
@@ -45,6 +54,20 @@ rule all:
     default_target: True
     input:
         final_targets(),
+
+
+onstart:
+    # Temporary files (.NAME...part) of a killed run: no writer is active now (this run holds
+    # Snakemake's lock), so each is removed, never kept or renamed into place.
+    from cyclimb.io.files import remove_stale_parts
+
+    for _part in remove_stale_parts(
+        "results", "figures", "report", ".cache/external"
+    ):
+        print(
+            f"removed {_part}, a temporary file of an interrupted run",
+            file=sys.stderr,
+        )
 
 
 # A deleted data table stops the run here (Snakemake alone would keep stale outputs).

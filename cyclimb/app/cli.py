@@ -9,6 +9,8 @@ the option or the file, line and value; no traceback and no warning reaches the 
 from __future__ import annotations
 
 import argparse
+import errno
+import functools
 import os
 import sys
 import warnings
@@ -106,13 +108,25 @@ def add_model_arguments(p: argparse.ArgumentParser, *, conditions=True) -> None:
                        help="crank speed [rpm] (default 64; allowed (0, 300])")
         p.add_argument("--accel", type=float, default=0.0,
                        help="bicycle acceleration [m/s^2] (default 0; allowed [-10, 10])")
+        ranges = "; ".join(f"{m} {default_usable_range(m)}" for m in MODELS).replace("%", "%%")
         p.add_argument("--saddle", type=float, default=75.0,
-                       help="saddle height [%% of l_f+l_s+l_t] (default 75; allowed (0, 200], "
-                            "and above the crank circle: l_y > l_c, 14.83 %% for the Table "
-                            "4.1 rider)")
+                       help=f"saddle height [%% of l_f+l_s+l_t] (default 75; allowed (0, 200] "
+                            f"where the linkage closes with the hip above the crank circle, "
+                            f"l_y > l_c; for the Table 4.1 rider with the default options: "
+                            f"{ranges}; `cyclimb reach` gives the range for other options)")
         p.add_argument("--mu", type=float, default=0.0,
                        help="friction coefficient [1] (default 0, not given in the thesis; "
                             "allowed [0, 1])")
+
+
+def default_usable_range(model: str) -> reach.ReachRange:
+    """:func:`cyclimb.model.usable_saddle` of the Table 4.1 rider, default options."""
+    return _usable(model, Options().resolve(model), thesis_rider(), thesis_bike(), 72)
+
+
+@functools.lru_cache(maxsize=64)
+def _usable(model, opts, rider, bike, n_angles) -> reach.ReachRange:
+    return model_mod.usable_saddle(model, opts, rider, bike, n_angles=n_angles)
 
 
 def rider_bike_options(args):
@@ -141,42 +155,46 @@ def lowest_saddle(args, rider, bike, opts) -> float:
 def cmd_moments(args) -> int:
     rider, bike, opts = rider_bike_options(args)
     model_mod.check_condition("saddle_pct", args.saddle)
-    low = lowest_saddle(args, rider, bike, opts)
-    if args.saddle <= low:
-        raise ValueError(f"saddle_pct={args.saddle:g} is below the crank circle: the saddle "
-                         f"must be higher above the crank axis than the crank is long "
-                         f"(l_y > l_c = {bike.l_c:g} m), above {low:.2f} % here")
+    resolved = opts.resolve(args.model)
+    usable = _usable(args.model, resolved, rider, bike, args.angles)
+    if not usable.contains(args.saddle):
+        low = lowest_saddle(args, rider, bike, opts)
+        why = (f"is below the crank circle: the saddle must be higher above the crank axis "
+               f"than the crank is long (l_y > l_c = {bike.l_c:g} m), above {low:.2f} % here"
+               if args.saddle <= low else "cannot close the linkage")
+        raise ValueError(f"saddle_pct={args.saddle:g} {why}. Reachable range under these "
+                         f"options: {usable} (`cyclimb reach` with the same options)")
     res = model_mod.solve(args.rpm, args.accel, args.saddle, args.mu, model=args.model,
                           options=opts, rider=rider, bike=bike, n_angles=args.angles)
     df = res.to_frame()
     cols = ["crank_angle_deg", "ankle_Nm", "knee_Nm", "hip_Nm"]
     cols += [c for c in df.columns if c.endswith("_Nm") and c not in cols]
-    text = df[cols].to_csv(index=False, float_format="%.6g", lineterminator="\n")
-    try:
-        sys.stdout.write(text)
-        sys.stdout.flush()
-    except BrokenPipeError:  # e.g. piped into `head`
-        sys.stderr.close()
+    sys.stdout.write(df[cols].to_csv(index=False, float_format="%.6g", lineterminator="\n"))
     return 0
 
 
 def cmd_reach(args) -> int:
     rider, bike, opts = rider_bike_options(args)
     resolved = opts.resolve(args.model)
-    rng = model_mod.reachable_saddle(args.model, resolved, rider, bike, n_angles=args.angles)
+    closing = model_mod.reachable_saddle(args.model, resolved, rider, bike,
+                                         n_angles=args.angles)
+    usable = _usable(args.model, resolved, rider, bike, args.angles)
     relation, source = SADDLE_DEFINITIONS[resolved.saddle_definition]
+    low = lowest_saddle(args, rider, bike, opts)
     print(f"model={args.model} saddle_definition={resolved.saddle_definition} "
           f"foot_reference={resolved.foot_reference} knee_branch={resolved.knee_branch}")
     print(f"saddle height: {relation} ({source})")
-    print(f"reachable saddle height: {rng}")
-    low = lowest_saddle(args, rider, bike, opts)
+    print(f"reachable saddle height: {usable} (what `cyclimb moments --saddle` and the "
+          f"pipeline accept: the linkage closes and the hip is above the crank circle)")
+    print(f"the linkage closes at: {closing}")
     print(f"physical lower bound: {low:.2f} % (hip above the crank circle, l_y > l_c)")
-    print("every reading of saddle height, other options as above:")
+    print("every reading of saddle height, other options as above (reachable; closes at):")
     for name in OPTION_CHOICES["saddle_definition"]:
         other = replace(resolved, saddle_definition=name)
+        u = model_mod.usable_saddle(args.model, other, rider, bike, n_angles=args.angles)
         r = model_mod.reachable_saddle(args.model, other, rider, bike, n_angles=args.angles)
         mark = "  (this run)" if name == resolved.saddle_definition else ""
-        print(f"  {name:<13}{SADDLE_DEFINITIONS[name][0]:<80}{r}{mark}")
+        print(f"  {name:<13}{SADDLE_DEFINITIONS[name][0]:<80}{u}; closes at {r}{mark}")
     return 0
 
 
@@ -199,13 +217,77 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class StdoutError(OSError):
+    """Standard output cannot be written (full, closed or a broken pipe)."""
+
+
+class _GuardedStdout:
+    """Standard output whose write errors become :class:`StdoutError`."""
+
+    def __init__(self, stream):
+        self._stream = stream
+
+    def write(self, text):
+        try:
+            return self._stream.write(text)
+        except OSError as err:
+            raise StdoutError(err.errno, err.strerror) from None
+
+    def flush(self):
+        try:
+            self._stream.flush()
+        except OSError as err:
+            raise StdoutError(err.errno, err.strerror) from None
+
+    def __getattr__(self, name):
+        return getattr(self._stream, name)
+
+
+def _silence_stdout() -> None:
+    """Point file descriptor 1 at /dev/null so the interpreter's final flush cannot fail."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.__stdout__.fileno())
+        os.close(devnull)
+    except (OSError, AttributeError, ValueError):
+        pass
+
+
 def main(argv=None) -> int:
-    """Entry point of the installed ``cyclimb`` script; returns the exit status."""
+    """Entry point of the installed ``cyclimb`` script; returns the exit status.
+
+    Bad input: one line on stderr, status 2. Standard output that cannot be written (a full
+    disk, ``/dev/full``, a closed descriptor) or a destination that cannot be: one line,
+    status 1. A reader that stops early (``cyclimb moments | head``) ends it quietly, 0.
+    """
     argv = list(sys.argv[1:] if argv is None else argv)
-    with np.errstate(all="ignore"), warnings.catch_warnings():
-        # floating-point edge cases at unreachable angles are masked, never printed
-        warnings.simplefilter("ignore", RuntimeWarning)
-        return _run(argv)
+    command = " ".join(argv[:1]) if argv and not argv[0].startswith("-") else ""
+    prog = f"cyclimb {command}".strip()
+    real = sys.stdout
+    if real is None:  # started with stdout closed (`>&-`)
+        print(f"{prog}: error: cannot write to standard output: it is closed", file=sys.stderr)
+        return 1
+    sys.stdout = _GuardedStdout(real)
+    try:
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            # floating-point edge cases at unreachable angles are masked, never printed
+            warnings.simplefilter("ignore", RuntimeWarning)
+            status = _run(argv)
+        sys.stdout.flush()
+        return status
+    except StdoutError as err:
+        if real is sys.__stdout__:
+            _silence_stdout()
+        if err.errno == errno.EPIPE:  # the reader has what it wanted
+            return 0
+        print(f"{prog}: error: cannot write to standard output: {err.strerror}",
+              file=sys.stderr)
+        return 1
+    except OSError as err:  # a file the command writes: full disk, no permission, ...
+        print(f"{prog}: error: {' '.join(str(err).split())}", file=sys.stderr)
+        return 1
+    finally:
+        sys.stdout = real
 
 
 def _run(argv) -> int:
@@ -215,15 +297,19 @@ def _run(argv) -> int:
         return main_digitise(argv[1:])
     if argv and argv[0] == "fit":
         from cyclimb.app.fit_command import main_fit
+        from cyclimb.io.files import UnsafeDestinationError
 
-        return main_fit(argv[1:])
+        try:
+            return main_fit(argv[1:])
+        except UnsafeDestinationError as err:  # --plot names a folder, device or no folder
+            print(f"cyclimb fit: error: --plot {' '.join(str(err).split())}", file=sys.stderr)
+            return 2
     command = argv[0] if argv and not argv[0].startswith("-") else ""
     try:
         args = build_parser().parse_args(argv)
         return args.func(args)
-    except BrokenPipeError:  # e.g. piped into `head`: the reader has what it wanted
-        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 (the interpreter closes it at exit)
-        return 0
+    except StdoutError:
+        raise
     except (ValueError, OSError) as err:  # bad input: one clear line, no traceback
         text = " ".join(str(err).split())
         print(f"cyclimb {command}: error: {text}".replace("cyclimb : ", "cyclimb: "),

@@ -1,8 +1,11 @@
 """The pipeline configuration after its JSON schema: what a schema cannot check.
 
-The ``Snakefile`` calls :func:`load`: :func:`cyclimb.app.config_schema.coerce` (strings of a
-nested ``--config`` read as the schema's types), a check that every number is finite (NaN
-passes ``minimum``/``maximum``), :func:`cyclimb.app.config_schema.validate` against
+Before Snakemake reads a config file, :func:`check_config_files` (the ``Snakefile`` for
+``config/config.yaml``; ``make``, through :mod:`cyclimb.app.unlock`, for each
+``--configfile``) refuses a missing, empty, broken or non-mapping file with one line naming
+it. The ``Snakefile`` then calls :func:`load`: :func:`cyclimb.app.config_schema.coerce`
+(strings of a nested ``--config`` read as the schema's types), a check that every number is
+finite (NaN passes ``minimum``/``maximum``), :func:`cyclimb.app.config_schema.validate` against
 ``workflow/schemas/config.schema.yaml``, then :func:`check`: what passes every bound and
 still goes wrong. A cadence grid whose start is not below its stop, whose step does not end
 on the stop or leaves fewer than two points; saddle heights below the crank circle or
@@ -27,8 +30,9 @@ from pathlib import Path
 
 from cyclimb.app.config_schema import ConfigError, coerce, fail, show, validate
 
-__all__ = ["MAX_BASE_SAMPLES", "MAX_CHUNKS", "ConfigError", "config_grid", "check", "coerce",
-           "figure_ids", "load", "uncertainty_settings", "validate"]
+__all__ = ["MAX_BASE_SAMPLES", "MAX_CHUNKS", "ConfigError", "check", "check_config_files",
+           "coerce", "config_grid", "configfile_args", "figure_ids", "load", "read_config_file",
+           "uncertainty_settings", "validate"]
 
 MAX_CHUNKS = 1000
 """Most Monte Carlo chunk jobs per model. Snakemake plans every job at start-up: a dry run
@@ -39,6 +43,83 @@ issue 17 planned 40,007 jobs. 10^6 samples in 1000 chunks are 1000 samples per j
 MAX_BASE_SAMPLES = 1 << 16
 """Largest Saltelli base sample (2^16: 1,376,256 model runs, 983 s and 1.5 GiB in
 benchmarks/README.md); the schema states the same maximum."""
+
+
+# --------------------------------------------------------------------------- 1. files
+def read_config_file(path: str | Path) -> dict:
+    """The mapping a config file holds; a file Snakemake cannot use raises one line.
+
+    Raises
+    ------
+    ConfigError
+        ``config file <path>: ...`` naming what is wrong: missing, a folder, unreadable,
+        not valid YAML (with its line), empty, or not a mapping of keys (a list, a scalar).
+    """
+    import yaml
+
+    path = Path(path)
+    head = f"config file {path}"
+    if not path.exists():
+        raise ConfigError(f"{head}: no such file")
+    if not path.is_file():
+        raise ConfigError(f"{head}: not a file")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as err:
+        raise ConfigError(f"{head}: cannot be read ({' '.join(str(err).split())})") from None
+    try:
+        value = yaml.safe_load(text)
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(err, "problem", None) or type(err).__name__
+        raise ConfigError(f"{head}: not valid YAML{where} ({problem})") from None
+    if value is None or value == {}:
+        raise ConfigError(f"{head}: is empty; it must hold keys such as those of "
+                          f"config/config.yaml")
+    if not isinstance(value, Mapping):
+        kind = "a list" if isinstance(value, list) else f"a single value ({value!r:.40})"
+        raise ConfigError(f"{head}: holds {kind}, not a mapping of keys such as those of "
+                          f"config/config.yaml")
+    return dict(value)
+
+
+def configfile_args(argv: Sequence[str]) -> list[str]:
+    """The files of ``--configfile`` / ``--configfiles`` in Snakemake arguments."""
+    files, taking = [], False
+    for arg in argv:
+        name, eq, value = arg.partition("=")
+        if name in ("--configfile", "--configfiles"):
+            taking = not eq
+            if eq:
+                files.append(value)
+        elif taking and not arg.startswith("-"):
+            files.append(arg)
+        else:
+            taking = False
+    return files
+
+
+def check_config_files(argv: Sequence[str] = (),
+                       default: str | Path | None = "config/config.yaml") -> None:
+    """:func:`read_config_file` of ``default`` (unless None) and of every ``--configfile``
+    in ``argv``."""
+    for path in [*([default] if default is not None else []), *configfile_args(argv)]:
+        read_config_file(path)
+
+
+def main(argv=None) -> int:
+    """``python -m cyclimb.app.config_check [SNAKEMAKE ARGS...]``: check the config files
+    (``config/config.yaml`` and each ``--configfile``) before Snakemake reads them; one line
+    and exit status 1 for the first one it cannot use."""
+    import sys
+
+    try:
+        check_config_files(list(sys.argv[1:] if argv is None else argv))
+    except ConfigError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 1
+    return 0
 
 
 # --------------------------------------------------------------------------- 2. check
@@ -97,10 +178,11 @@ class _Reach:
         self.q1 = np.arange(n_angles) * (2.0 * np.pi / n_angles)
 
     def range(self, model, opts, rider=None, bike=None):
-        from cyclimb.model import reachable_saddle
+        """:func:`cyclimb.model.usable_saddle`: the range ``cyclimb reach`` states."""
+        from cyclimb.model import usable_saddle
 
-        return reachable_saddle(model, opts, rider or self.rider, bike or self.bike,
-                                n_angles=self.n_angles)
+        return usable_saddle(model, opts, rider or self.rider, bike or self.bike,
+                             n_angles=self.n_angles)
 
     def closes(self, model, opts, pct, rider=None, bike=None) -> bool:
         rider, bike = rider or self.rider, bike or self.bike
@@ -131,9 +213,11 @@ def _check_saddle_heights(config, reach) -> None:
     heights.append(("figures.saddle_pct", float(config["figures"]["saddle_pct"])))
     for key, pct in heights:
         if pct < lowest:
+            ranges = {m: reach.range(m, o) for m, o in defaults.items()}
             fail(key, pct, f"below the crank circle: the saddle must be higher above the "
                             f"crank axis than the crank is long (l_y > l_c), at least "
-                            f"{lowest:.2f} % for the Table 4.1 rider")
+                            f"{lowest:.2f} % for the Table 4.1 rider (reachable: "
+                            f"{_reach_text(ranges)})")
         if not any(reach.closes(m, o, pct) for m, o in defaults.items()):
             ranges = {m: reach.range(m, o) for m, o in defaults.items()}
             fail(key, pct, f"no model of config models can close the linkage there "
@@ -362,3 +446,7 @@ def uncertainty_settings(config: Mapping) -> dict:
         cadence_accel_m_s2=config["figures"]["accel_m_s2"],
     )
     return {**uq, "n_angles": config["n_angles"], "conditions": conditions}
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -32,7 +32,7 @@ from cyclimb.evidence.digitise import (
     digitise_points,
 )
 from cyclimb.evidence.reference import CurveMetadata, ReferenceCurveError
-from cyclimb.io.files import atomic_path, sha256
+from cyclimb.io.files import atomic_path, check_destination, sha256
 
 MAX_PIXELS = 50_000_000
 """Largest image accepted [pixels] (a 50-megapixel scan; a printed figure scanned at 600 dpi
@@ -226,11 +226,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _curve(args) -> pd.DataFrame:
     """The validated curve table of ``args``; raises DigitiseInputError or ReferenceCurveError."""
-    if args.output.is_dir():
-        raise DigitiseInputError(f"-o {args.output}: is a folder; give a file name")
-    existing = next(p for p in args.output.parents if p.exists())
-    if not existing.is_dir():
-        raise DigitiseInputError(f"-o {args.output}: {existing} is a file, not a folder")
+    try:
+        check_destination(args.output)
+    except OSError as err:
+        raise DigitiseInputError(f"-o {err}") from None
     image = read_image_checked(args.image)
     x_cal = calibration(args.x_cal, args.x_scale, "x", image.shape[1])
     y_cal = calibration(args.y_cal, args.y_scale, "y", image.shape[0])

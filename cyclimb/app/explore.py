@@ -387,7 +387,7 @@ def write_animation(state, path, *, n_frames=36, dpi=80, fps=12):
     anim = FuncAnimation(fig, frame, frames=1 if message else n_frames, blit=False,
                          repeat=False)
     try:
-        with io.atomic_path(path) as tmp:
+        with io.atomic_path(path, parents=True) as tmp:
             anim.save(tmp, writer=PillowWriter(fps=fps), dpi=dpi)
     finally:
         plt.close(fig)

@@ -93,7 +93,7 @@ def write_source(py_path, ipynb_path) -> None:
     from cyclimb.io.files import atomic_path
 
     nb = reproducible(jupytext.read(py_path))
-    with atomic_path(ipynb_path) as tmp:
+    with atomic_path(ipynb_path, parents=True) as tmp:
         nbformat.write(nb, str(tmp))
 
 

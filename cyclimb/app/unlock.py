@@ -13,6 +13,10 @@ it looks at the processes working in this folder (Linux ``/proc``) and
   ``--rerun-incomplete`` that ``make`` passes.
 
 Without ``/proc`` it cannot tell, and says which command to run if no snakemake runs here.
+First of all, the config files it is given (``--configfile``) are checked
+(:func:`cyclimb.app.config_check.check_config_files`): a missing, empty, broken or
+non-mapping one stops ``make`` with one line naming it.
+
 Exit status 0 when the way is clear, 1 otherwise, with one line on stderr.
 """
 
@@ -102,6 +106,13 @@ def main(argv=None) -> int:
     snakemake = "snakemake"
     if args[:1] == ["--snakemake"]:
         snakemake, args = args[1], args[2:]
+    from cyclimb.app.config_check import ConfigError, check_config_files
+
+    try:  # Snakemake would answer a bad --configfile with a traceback
+        check_config_files(args, default=None)  # the Snakefile checks config/config.yaml
+    except ConfigError as err:
+        print(f"make: error: {err}", file=sys.stderr)
+        return 1
     root = os.path.realpath(".")
     locks = Path(root, ".snakemake", "locks")
     if not locks.is_dir() or not any(locks.iterdir()):

@@ -437,7 +437,7 @@ def write_index(
                 "status": st,
             })
     out = Path(out_csv)
-    with atomic_path(out) as tmp, tmp.open("w", newline="", encoding="utf-8") as fh:
+    with atomic_path(out, parents=True) as tmp, tmp.open("w", newline="", encoding="utf-8") as fh:
         writer = csv.DictWriter(fh, fieldnames=INDEX_COLUMNS, lineterminator="\n")
         writer.writeheader()
         writer.writerows(rows)

@@ -11,14 +11,18 @@ May import: the standard library, numpy, pandas and jsonschema. No other ``cycli
 """
 
 from .files import (
+    PART_GLOB,
     REPO_DIR,
     DataTableError,
+    UnsafeDestinationError,
     anthropometry_table,
     atomic_path,
+    check_destination,
     data_dir,
     drillis_contini,
     numeric_column,
     read_csv,
+    remove_stale_parts,
     sha256,
     table4_1,
     table4_1_values,
@@ -27,13 +31,17 @@ from .files import (
 
 __all__ = [
     "REPO_DIR",
+    "PART_GLOB",
     "DataTableError",
+    "UnsafeDestinationError",
     "anthropometry_table",
     "atomic_path",
+    "check_destination",
     "data_dir",
     "drillis_contini",
     "numeric_column",
     "read_csv",
+    "remove_stale_parts",
     "sha256",
     "table4_1",
     "table4_1_values",

@@ -172,24 +172,99 @@ def sha256(path: str | os.PathLike) -> str:
     return h.hexdigest()
 
 
-@contextlib.contextmanager
-def atomic_path(path: str | os.PathLike):
-    """Yield a temporary path beside ``path``; rename it to ``path`` if the block succeeds.
+class UnsafeDestinationError(OSError):
+    """A destination the writer will not replace; the message names the path."""
 
-    A failure inside the block leaves neither the temporary file nor a half-written
-    ``path`` behind.
+
+def check_destination(path: str | os.PathLike, *, parents: bool = False) -> Path:
+    """``path`` as a :class:`~pathlib.Path` if a regular file may be written there.
+
+    Parameters
+    ----------
+    path : path
+        The file to be written.
+    parents : bool
+        Create a missing parent folder instead of refusing it.
+
+    Raises
+    ------
+    UnsafeDestinationError
+        One line naming ``path``: it exists and is not a regular file (a folder, a device,
+        a socket or a pipe), its parent folder is missing (and ``parents`` is False), or
+        its parent is not a folder.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    if path.exists() and not path.is_file():
+        kind = ("a folder" if path.is_dir() else "a device" if path.is_char_device()
+                or path.is_block_device() else "a socket" if path.is_socket()
+                else "a pipe" if path.is_fifo() else "not a regular file")
+        raise UnsafeDestinationError(f"cannot write {path}: it exists and is {kind}; give "
+                                     f"the path of a regular file")
+    parent = path.parent
+    if not parent.exists():
+        if not parents:
+            raise UnsafeDestinationError(f"cannot write {path}: folder {parent} does not "
+                                         f"exist; create it first")
+        parent.mkdir(parents=True, exist_ok=True)
+    elif not parent.is_dir():
+        raise UnsafeDestinationError(f"cannot write {path}: {parent} is a file, not a folder")
+    return path
+
+
+PART_GLOB = ".*.part*"
+"""Names of the writers' temporary files: ``.<stem>.part<suffix>`` (:func:`atomic_path`),
+``.<figure>.<random>.<format>.part`` (figure files) and ``.<name>.<random>.part``
+(downloads). A killed run can leave them; :func:`remove_stale_parts` deletes them."""
+
+
+def remove_stale_parts(*folders: str | os.PathLike) -> list[Path]:
+    """Delete the temporary files (:data:`PART_GLOB`) under ``folders`` (recursively).
+
+    Run when no writer is active in those folders (the pipeline does it at start, holding
+    Snakemake's lock); returns the files removed.
+    """
+    removed = []
+    for folder in folders:
+        folder = Path(folder)
+        if not folder.is_dir():
+            continue
+        for part in folder.rglob(PART_GLOB):
+            if part.is_file() and not part.is_symlink():
+                part.unlink(missing_ok=True)
+                removed.append(part)
+    return removed
+
+
+@contextlib.contextmanager
+def atomic_path(path: str | os.PathLike, *, parents: bool = False):
+    """Yield a temporary path beside ``path``; rename it to ``path`` if the block succeeds.
+
+    The destination is checked first (:func:`check_destination`): a folder, device, socket
+    or pipe at ``path`` and a missing parent folder (unless ``parents``) are refused before
+    anything is written. A failure inside the block leaves neither the temporary file nor a
+    half-written ``path`` behind; a killed process can leave the temporary file
+    ``.<stem>.part<suffix>``, which :func:`remove_stale_parts` removes.
+
+    Raises
+    ------
+    UnsafeDestinationError
+        See :func:`check_destination`.
+    """
+    path = check_destination(path, parents=parents)
     tmp = path.with_name(f".{path.stem}.part{path.suffix}")  # keeps the format's suffix
     try:
         yield tmp
+        check_destination(path)  # the destination may have changed while writing
         os.replace(tmp, path)
     finally:
         tmp.unlink(missing_ok=True)
 
 
-def write_csv(df: pd.DataFrame, path: str | os.PathLike, *, float_format: str = "%.10g") -> None:
-    """Write ``df`` deterministically (fixed float format, ``\\n`` line ends), atomically."""
-    with atomic_path(path) as tmp:
+def write_csv(df: pd.DataFrame, path: str | os.PathLike, *, float_format: str = "%.10g",
+              parents: bool = True) -> None:
+    """Write ``df`` deterministically (fixed float format, ``\\n`` line ends), atomically.
+
+    ``parents``: create a missing parent folder (pipeline tables); see :func:`atomic_path`.
+    """
+    with atomic_path(path, parents=parents) as tmp:
         df.to_csv(tmp, index=False, float_format=float_format, lineterminator="\n")

@@ -25,6 +25,7 @@ from .solver import (
     geometry,
     reachable_saddle,
     solve,
+    usable_saddle,
 )
 
 __all__ = [
@@ -37,4 +38,5 @@ __all__ = [
     "geometry",
     "reachable_saddle",
     "solve",
+    "usable_saddle",
 ]

@@ -203,6 +203,17 @@ class ReachRange:
         return float(np.round(best, 6))
 
 
+def above(rng: ReachRange, low: float) -> ReachRange:
+    """The heights of ``rng`` at or above ``low`` [%]: ``rng`` clipped from below.
+
+    With ``low`` the crank-circle bound (:func:`crank_circle_saddle_pct`) of the same
+    rider and reading, this is the usable range (:func:`cyclimb.model.usable_saddle`).
+    """
+    low = float(low)
+    return ReachRange(tuple((max(lo, round(low, 4)), hi) for lo, hi in rng.intervals
+                            if hi >= low))
+
+
 def reachable_range(model, *, l_c, l_f, l_s, l_t, l_x, L, opts, n_angles=72,
                     search=(1.0, 200.0), step=0.05, tol=1e-4) -> ReachRange:
     """Saddle heights at which the linkage closes at all ``n_angles`` crank angles.

@@ -158,6 +158,24 @@ def reachable_saddle(model: str, opts: Options, rider: Rider | None = None,
                                  n_angles=n_angles)
 
 
+def usable_saddle(model: str, opts: Options, rider: Rider | None = None,
+                  bike: Bike | None = None, *, n_angles: int = 72) -> reach.ReachRange:
+    """Saddle heights [% of L] a rider can ride: the linkage closes and the hip is above
+    the crank circle.
+
+    :func:`reachable_saddle` clipped from below at
+    :func:`cyclimb.model.reach.crank_circle_saddle_pct` (l_y > l_c). This is the one range
+    ``cyclimb reach`` states, ``cyclimb moments --saddle`` accepts, its ``--help`` quotes
+    and the pipeline's config check allows.
+    """
+    rider = rider or thesis_rider()
+    bike = bike or thesis_bike()
+    seg = geometry(rider, bike, opts)
+    low = np.max(reach.crank_circle_saddle_pct(L=seg.L, l_c=bike.l_c, l_x=bike.l_x,
+                                               saddle_definition=opts.saddle_definition))
+    return reach.above(reachable_saddle(model, opts, rider, bike, n_angles=n_angles), low)
+
+
 #: Engines of :func:`solve`: the fused compiled kernel (:mod:`cyclimb.model.kernel`) or the
 #: numpy reference (the per-section modules); they agree to 1e-12 (tests/model/test_kernel.py).
 ENGINES = ("numba", "numpy")

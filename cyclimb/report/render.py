@@ -47,7 +47,7 @@ def write_if_changed(path: Path, data: str | bytes) -> bool:
     raw = data.encode("utf-8") if isinstance(data, str) else data
     if path.exists() and path.read_bytes() == raw:
         return False
-    with io.atomic_path(path) as tmp:
+    with io.atomic_path(path, parents=True) as tmp:
         tmp.write_bytes(raw)
     return True
 

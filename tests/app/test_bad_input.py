@@ -58,7 +58,7 @@ def test_every_numeric_flag_refuses_values_no_range_allows(flag, value):
     (["moments", "--saddle", "23", "--saddle-definition", "hypotenuse"],
      ["saddle_pct=23", "above 23.71 %"]),
     (["moments", "--saddle", "0"], ["saddle_pct=0", "(0, 200]"]),
-    (["moments", "--saddle", "100"], ["Reachable range under these options: 23.71-99.46 %"]),
+    (["moments", "--saddle", "100"], ["Reachable range under these options: 34.95-99.46 %"]),
     (["moments", "--rpm", "0"], ["rpm=0 is outside the allowed range (0, 300] rpm"]),
     (["moments", "--height", "2.5"], ["H=2.5 is outside the allowed range [1.2, 2.2] m"]),
     (["moments", "--model", "printed", "--foot-reference", "vertical"], ["equations fix it"]),
@@ -76,7 +76,7 @@ def test_edge_cases_exit_2_with_one_line(argv, words):
 def test_reach_states_the_physical_lower_bound():
     code, out, err = run(["reach"])
     assert code == 0 and err == ""
-    assert "reachable saddle height: 23.71-99.46 %" in out  # consistent default: hip_to_pedal
+    assert "reachable saddle height: 34.95-99.46 %" in out  # consistent default: hip_to_pedal
     assert "physical lower bound: 34.95 %" in out
 
 
@@ -185,3 +185,59 @@ def test_installed_script_bad_input_is_one_line():
 def test_fit_names_a_bad_bikefit_rule(data_copy, old, new, words):
     spoil(data_copy / "bikefit_rules.csv", old, new)
     assert_rejected(["fit", "--height", "1.8", "--mass", "80"], *words)
+
+
+# ------------------------------------------------------------------ where output goes
+class _FullStream:
+    """A standard output on a full disk: every write fails with ENOSPC."""
+
+    def write(self, text):
+        raise OSError(28, "No space left on device")
+
+    def flush(self):
+        pass
+
+
+@pytest.mark.parametrize("argv", [["moments"], ["reach"], ["fit", "--height", "1.8",
+                                                            "--mass", "80"]])
+def test_full_stdout_is_one_line_exit_1(argv, monkeypatch, capsys):
+    monkeypatch.setattr(sys, "stdout", _FullStream())
+    code = main(argv)
+    err = capsys.readouterr().err
+    assert code == 1
+    assert err == f"cyclimb {argv[0]}: error: cannot write to standard output: No space left " \
+                  f"on device\n"
+
+
+@pytest.mark.parametrize("target,words", [
+    ("/dev/null", ["--plot cannot write /dev/null: it exists and is a device"]),
+    ("{tmp}", ["it exists and is a folder"]),
+    ("{tmp}/no/such/fit.png", ["folder", "no/such does not exist"]),
+])
+def test_fit_plot_refuses_what_is_not_a_file(tmp_path, target, words):
+    target = target.format(tmp=tmp_path)
+    before = sorted(p.name for p in tmp_path.iterdir())
+    code, out, err = run(["fit", "--height", "1.8", "--mass", "80", "--plot", target])
+    assert code == 2 and "Traceback" not in err and err.count("\n") == 1, err
+    for w in words:
+        assert w in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == before
+    assert Path("/dev/null").is_char_device()
+
+
+def test_installed_script_on_a_full_stdout():
+    script = Path(sys.executable).parent / "cyclimb"
+    with open("/dev/full", "w") as full:
+        proc = subprocess.run([str(script), "reach"], stdout=full, stderr=subprocess.PIPE,
+                              text=True, timeout=120)
+    assert proc.returncode == 1, proc.stderr
+    assert proc.stderr == ("cyclimb reach: error: cannot write to standard output: No space "
+                           "left on device\n")
+
+
+def test_installed_script_with_stdout_closed():
+    script = Path(sys.executable).parent / "cyclimb"
+    proc = subprocess.run(["sh", "-c", f"'{script}' reach >&-"], stderr=subprocess.PIPE,
+                          text=True, timeout=120)
+    assert proc.returncode == 1
+    assert proc.stderr == "cyclimb reach: error: cannot write to standard output: it is closed\n"

@@ -30,9 +30,9 @@ def test_moments_writes_the_documented_csv():
 
 
 @pytest.mark.parametrize("argv,message", [
-    (["moments", "--saddle", "100"], "Reachable range under these options: 23.71-99.46 %"),
+    (["moments", "--saddle", "100"], "Reachable range under these options: 34.95-99.46 %"),
     (["moments", "--saddle", "100", "--saddle-definition", "vertical"],
-     "Reachable range under these options: 1.00-82.89 %"),
+     "Reachable range under these options: 14.83-82.89 %"),
     (["moments", "--rpm", "0"], "rpm=0 is outside the allowed range (0, 300] rpm"),
     (["moments", "--height", "2.5"], "H=2.5 is outside the allowed range [1.2, 2.2] m"),
     (["moments", "--model", "printed", "--foot-reference", "vertical"], "equations fix it"),
@@ -52,12 +52,14 @@ def test_reach_prints_the_default_reading_and_every_other():
     code, out, _ = run(["reach"])
     assert code == 0
     assert "saddle_definition=hip_to_pedal" in out and "surface of the pedal" in out
-    assert "reachable saddle height: 23.71-99.46 %" in out
+    assert "reachable saddle height: 34.95-99.46 %" in out
     rows = {line.split()[0]: line for line in out.splitlines() if line.startswith("  ")}
     assert set(rows) == {"vertical", "hypotenuse", "hip_to_pedal"}
-    assert "1.00-82.89 %" in rows["vertical"] and "18.49-84.93 %" in rows["hypotenuse"]
+    assert "14.83-82.89 %; closes at 1.00-82.89 %" in rows["vertical"]
+    assert "23.71-84.93 %; closes at 18.49-84.93 %" in rows["hypotenuse"]
+    assert "the linkage closes at: 23.71-99.46 %" in out
     code, out, _ = run(["reach", "--foot-reference", "horizontal"])
-    assert "reachable saddle height: 23.71-72.06 %" in out
+    assert "reachable saddle height: 34.95-72.06 %" in out
 
 
 def test_help_documents_units_and_defaults(capsys):

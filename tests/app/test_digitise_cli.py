@@ -68,7 +68,7 @@ def points_argv(fig, out, points):
 
 
 def test_colour_writes_valid_curve_with_image_sha256(figure, tmp_path):
-    out = tmp_path / "out" / "curve.csv"
+    out = tmp_path / "curve.csv"
     code, _, err = run(colour_argv(figure, out))
     assert code == 0 and err == ""
     curve = load_curve(out)  # validates against the schema
@@ -246,6 +246,10 @@ BATTERY = {
                     ["--date", "'2.1.2024'"]),
     "output_folder": (lambda f, s, o: colour_argv(f, o.parent / "a_folder_out"),
                       ["a_folder_out", "is a folder"]),
+    "output_device": (lambda f, s, o: colour_argv(f, Path("/dev/null")),
+                      ["/dev/null", "is a device"]),
+    "output_missing_folder": (lambda f, s, o: colour_argv(f, o.parent / "no" / "curve.csv"),
+                              ["-o", "folder", "does not exist"]),
     "output_under_a_file": (lambda f, s, o: colour_argv(f, f["png"] / "curve.csv"),
                             ["-o", "sine.png is a file, not a folder"]),
     "no_mode": (lambda f, s, o: [], ["the following arguments are required: mode"]),

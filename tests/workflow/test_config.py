@@ -93,7 +93,7 @@ BAD = [
     ("published_cadence_nan", {"published": {"cadence_rpm": {"start": math.nan}}},
      "published.cadence_rpm.start=nan", "not a finite number"),
     ("saddle_unreachable", {"sweep": {"saddle_pct": [150, 100]}}, "sweep.saddle_pct[0]=150",
-     "printed: 21.78-103.14 %, consistent: 23.71-99.46 %"),
+     "printed: 21.78-103.14 %, consistent: 34.95-99.46 %"),
     ("saddle_only_150", {"sweep": {"saddle_pct": [150, 160]}, "figures": {"saddle_pct": 150}},
      "sweep.saddle_pct[0]=150", "no model of config models can close the linkage"),
     ("saddle_below_crank", {"sweep": {"saddle_pct": [10, 100]}}, "sweep.saddle_pct[0]=10",
@@ -324,3 +324,66 @@ def test_report_rule_passes_the_effective_config_and_its_files(workdir):
                                       cwd=workdir).stdout)
     assert json.loads(words[words.index("--config-files") + 1]) == ["config/config.yaml"]
     assert json.loads(words[words.index("--config") + 1])["sweep"] == BASE["sweep"]
+
+
+# ------------------------------------------------------------------------ config files
+CONFIG_FILES = {
+    "missing": (None, "no such file"),
+    "empty": ("", "is empty"),
+    "comment_only": ("# nothing\n", "is empty"),
+    "list": ("- a\n- b\n", "holds a list, not a mapping"),
+    "scalar": ("42\n", "holds a single value (42), not a mapping"),
+    "broken": ("sweep: [1,\n", "not valid YAML at line 2"),
+    "tab": ("sweep:\n\t- 1\n", "not valid YAML at line 2"),
+}
+
+
+def _config_file(tmp_path, case):
+    path = tmp_path / "my config.yaml"
+    content = CONFIG_FILES[case][0]
+    if content is not None:
+        path.write_text(content)
+    return path
+
+
+@pytest.mark.parametrize("case", sorted(CONFIG_FILES))
+def test_unusable_config_file_is_one_line_naming_it(tmp_path, case, capsys):
+    path = _config_file(tmp_path, case)
+    with pytest.raises(cc.ConfigError, match=re.escape(f"config file {path}: ")
+                       + re.escape(CONFIG_FILES[case][1])):
+        cc.read_config_file(path)
+    assert cc.main(["-j2", "--configfile", str(path), "--forcerun", "report"]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: config file {path}: ") and err.count("\n") == 1
+
+
+def test_make_unlock_step_refuses_a_bad_configfile_first(tmp_path, capsys, monkeypatch):
+    from cyclimb.app import unlock
+
+    monkeypatch.chdir(REPO)
+    code = unlock.main(["--snakemake", "snakemake", "--configfile", "no/such.yaml"])
+    assert code == 1
+    assert capsys.readouterr().err == "make: error: config file no/such.yaml: no such file\n"
+
+
+def test_configfile_arguments_in_every_spelling():
+    argv = ["-j2", "--configfile", "a.yaml", "b.yaml", "-n", "--configfiles=c.yaml",
+            "--config", "x=1", "--configfile", "d.yaml"]
+    assert cc.configfile_args(argv) == ["a.yaml", "b.yaml", "c.yaml", "d.yaml"]
+    assert cc.check_config_files(["--configfile", str(REPO / "config" / "ci.yaml")]) is None
+
+
+@pytest.mark.parametrize("case", ["empty", "list", "broken"])
+def test_unusable_default_config_stops_snakemake_with_one_line(workdir, tmp_path, case):
+    cfg = workdir / "config" / "config.yaml"
+    original = cfg.read_bytes()
+    try:
+        cfg.write_text(CONFIG_FILES[case][0])
+        proc = snakemake("-n", cwd=workdir, check=False)
+    finally:
+        cfg.write_bytes(original)
+    assert proc.returncode == 1
+    assert "Traceback" not in proc.stdout + proc.stderr
+    lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("error:")]
+    assert lines == [f"error: config file config/config.yaml: {lines[0].split(': ', 2)[2]}"]
+    assert CONFIG_FILES[case][1] in lines[0]
