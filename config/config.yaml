@@ -122,10 +122,11 @@ uncertainty:
     base_samples: 1024
     num_resamples: 200
     conf_level: 0.95
-    # Choices that leave no studied saddle height reachable (every output undefined) are
-    # held at the model default for the Sobol analysis only; the Monte Carlo keeps them and
-    # counts those samples as unreachable. consistent: foot_reference=horizontal reaches
-    # none of 72-100 %; printed: quadratic_constant=eq3.39 reaches none.
+    # Options held at one choice for the Sobol analysis. Both the Monte Carlo and the Sobol
+    # analysis already sample only option combinations under which the Table 4.1 rider's
+    # linkage closes at 72 and 75 % (data/uncertainty_README.md, sampling rule), which
+    # leaves out these same choices: consistent foot_reference=horizontal (closes at most
+    # up to 72.06 %), printed quadratic_constant=eq3.39 (at most 54.10 %).
     fixed:
       consistent: {foot_reference: vertical}
       printed: {quadratic_constant: eq3.40}

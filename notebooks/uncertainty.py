@@ -16,8 +16,11 @@
 #
 # The thesis recommends 64 rpm (50 rpm for rehabilitation), 72-75 % saddle height for
 # recreation and 90-100 % for competition, and 2 m/s^2, for one rider with segment masses,
-# friction and hip offset it does not state. Here every unstated input varies over a cited
-# range (`data/uncertainty_inputs.csv`); the tables come from `workflow/rules/uncertainty.smk`.
+# friction and hip offset it does not state. Here every unstated input varies over a range
+# that is either cited or chosen with a reason (`data/uncertainty_inputs.csv`, column
+# `range_kind`); only option combinations under which the linkage closes at 72 and 75 % are
+# sampled (`data/uncertainty_README.md`). The tables come from
+# `workflow/rules/uncertainty.smk`.
 
 # %% tags=["parameters"]
 uq_dir: str = "../results/uncertainty"  # <model>/{claims,distributions,sobol}.csv, samples.npy
@@ -26,6 +29,8 @@ formats: str = "png"  # figure files to write: png, or png,pdf for vector copies
 models: str = "consistent,printed"  # comma-separated models that were run
 saddle_pct: str = "72,75,80,85,90,95,100"  # section 4.6 saddle heights [%]
 sweeps_dir: str = "../results/sweeps"  # <model>/averages.csv: the Table 4.1 rider's averages
+inputs: str = "uncertainty_inputs.csv"  # the input table in data/ (config uncertainty.inputs)
+excluded_csv: str = "../results/uncertainty/excluded.csv"  # what the sampling rule left out
 
 # %%
 from pathlib import Path
@@ -37,6 +42,7 @@ import pandas as pd
 from cyclimb.figures import save_figure
 from cyclimb.figures import uncertainty as fu
 from cyclimb.figures.style import COLUMN_WIDTH_IN, FULL_WIDTH_IN, model_name
+from cyclimb.studies import uncertainty as uq
 
 plt.style.use("cyclimb.figures.paper")
 uq, figs = Path(uq_dir), Path(fig_dir)
@@ -50,6 +56,22 @@ samples = {m: np.load(uq / m / "samples.npy") for m in model_list}
 nominal = {m: pd.read_csv(Path(sweeps_dir) / m / "averages.csv").query(
     "cadence_rpm == 64 and accel_m_s2 == 0 and saddle_pct == 75 and friction_coeff == 0")
     for m in model_list}
+
+# %% [markdown]
+# ## What the sampling rule left out
+# Option choices under which the Table 4.1 rider's linkage does not close at 72 and 75 %
+# are not sampled; `share_excluded` is the equal-weight share of the option grid they
+# make up. `share_undefined_samples` is what is still undefined at the claims' height (a
+# sampled rider whose own linkage cannot close there).
+
+# %%
+specs = uq.read_inputs(inputs)
+excluded = pd.concat([uq.admissible(specs, m).table for m in model_list], ignore_index=True)
+undefined = {m: float(1 - samples[m]["reachable_cad"].mean()) for m in model_list}
+excluded["share_undefined_samples"] = excluded["model"].map(undefined)
+Path(excluded_csv).parent.mkdir(parents=True, exist_ok=True)
+excluded.to_csv(excluded_csv, index=False)
+excluded
 
 # %% [markdown]
 # ## Probability that each claim holds
@@ -95,6 +117,20 @@ save_figure(fig, "fig7_02", figs, formats=formats.split(","))
 
 # %%
 sobol.pivot_table(index=["model", "input"], columns="output", values="ST").round(3)
+
+# %% [markdown]
+# The claims hinge on a sign: the signed gaps (knee or hip minus ankle at the claimed
+# crossing speed) and the claim indicators. An output that never varies (`constant`) has
+# all indices 0; its `mean` is then the share of runs where the claim holds.
+
+# %%
+hinge = [o for o in ("knee_minus_ankle_at_claim_Nm_ref", "hip_minus_ankle_at_claim_Nm_ref",
+                     "knee_crosses_near_claim_ref", "hip_crosses_near_claim_ref")
+         if o in set(sobol["output"])]
+sobol[sobol["output"].isin(hinge)].groupby(["model", "output"]).agg(
+    constant=("constant", "first"), mean=("mean", "first"), top_input=(
+        "ST", lambda v: sobol.loc[v.idxmax(), "input"] if v.notna().any() else ""),
+    top_ST=("ST", "max")).round(3)
 
 # %% [markdown]
 # **Figure 7.3.** Total- and first-order Sobol indices of the knee average, the hip average

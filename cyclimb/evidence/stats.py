@@ -192,15 +192,57 @@ def holm(pvalues: np.ndarray) -> np.ndarray:
     return multipletests(np.asarray(pvalues, float), method="holm")[1]
 
 
+def friedman_exact_p(x: np.ndarray) -> float:
+    """Exact conditional p-value of the Friedman test, blocks x treatments ``x`` (n, k).
+
+    Under the null every permutation of a block's midranks is equally likely, independently
+    across blocks: (k!)^n arrangements. The tie-corrected Friedman statistic is an increasing
+    function of S = sum_j R_j^2 (R_j: rank sum of treatment j; the tie correction depends
+    only on each block's tie pattern, which a permutation keeps), so p = P(S >= S_obs). The
+    distribution of the rank-sum vector is convolved block by block on doubled midranks
+    (integers): no enumeration of the (k!)^n arrangements.
+
+    Parameters
+    ----------
+    x : ndarray, shape (n_blocks, k_treatments)
+        Responses (any ordinal values; only their order within a block is used).
+
+    Returns
+    -------
+    float
+        P(S >= S_obs) under the permutation null, with a relative slack of 1e-9.
+    """
+    x = np.asarray(x, float)
+    r2 = np.rint(2 * np.apply_along_axis(sps.rankdata, 1, x)).astype(np.int64)
+    dist = {(0,) * x.shape[1]: 1.0}
+    for row in r2:
+        perms = list(itertools.permutations(row))  # repeats under ties carry their weight
+        new: dict[tuple, float] = {}
+        for state, pr in dist.items():
+            for perm in perms:
+                key = tuple(a + b for a, b in zip(state, perm, strict=True))
+                new[key] = new.get(key, 0.0) + pr / len(perms)
+        dist = new
+    obs = float(np.sum(r2.sum(axis=0).astype(float) ** 2))
+    s = np.array([sum(v * v for v in key) for key in dist], float)
+    pr = np.fromiter(dist.values(), float, len(dist))
+    return float(min(1.0, pr[s >= obs * (1 - 1e-9)].sum()))
+
+
 @dataclass(frozen=True)
 class FriedmanResult(_Frame):
-    """Friedman test of saddle height per joint, fields of shape (n_joints,)."""
+    """Friedman test of saddle height per joint, fields of shape (n_joints,).
+
+    ``pvalue`` is the exact conditional p (:func:`friedman_exact_p`); ``pvalue_asymptotic``
+    the chi-square(k - 1) approximation, reported beside it.
+    """
 
     joint: np.ndarray
     n_subjects: np.ndarray
     k_heights: np.ndarray
     chi2: np.ndarray
     pvalue: np.ndarray
+    pvalue_asymptotic: np.ndarray
     kendalls_w: np.ndarray
     mean_ranks: np.ndarray
     method: np.ndarray
@@ -211,18 +253,23 @@ def friedman_by_joint(responses: pd.DataFrame) -> FriedmanResult:
 
     Notes
     -----
-    ``scipy.stats.friedmanchisquare`` with its tie correction and chi-square(k-1)
-    reference distribution (asymptotic; with n = 10 and many ties it is approximate).
+    Statistic: ``scipy.stats.friedmanchisquare`` (tie-corrected). ``pvalue``: exact, over all
+    (k!)^n within-subject permutations of the midranks (:func:`friedman_exact_p`);
+    ``pvalue_asymptotic``: scipy's chi-square(k - 1) reference, labelled as such.
     """
     rows = []
     for j in JOINTS:
         w = _wide(responses, j)
-        q, p = sps.friedmanchisquare(*(w[c].to_numpy(float) for c in w.columns))
-        ranks = np.apply_along_axis(sps.rankdata, 1, w.to_numpy(float)).mean(axis=0)
+        x = w.to_numpy(float)
+        q, p_asym = sps.friedmanchisquare(*x.T)
+        ranks = np.apply_along_axis(sps.rankdata, 1, x).mean(axis=0)
         mean_ranks = "; ".join(f"{c:g}%: {r:.2f}" for c, r in zip(w.columns, ranks, strict=True))
-        rows.append((j, len(w), w.shape[1], q, p, kendalls_w(q, n=len(w), k=w.shape[1]), mean_ranks,
-                     "Friedman chi-square, tie-corrected, asymptotic chi2(k-1); no correction "
-                     "across the 3 joints"))
+        n, k = x.shape
+        rows.append((j, n, k, q, friedman_exact_p(x), p_asym, kendalls_w(q, n=n, k=k),
+                     mean_ranks,
+                     f"Friedman chi-square, tie-corrected; p exact over all ({k}!)^{n} "
+                     "within-subject permutations of the midranks (pvalue_asymptotic: "
+                     "chi2(k-1), asymptotic); no correction across the 3 joints"))
     return FriedmanResult(*(np.asarray(c) for c in zip(*rows, strict=True)))
 
 

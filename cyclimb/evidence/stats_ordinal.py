@@ -58,25 +58,156 @@ def limitations_statement(po_verdict: str) -> str:
         f"model's 72-100 %). Proportional-odds check: {po_verdict}.")
 
 
+# ------------------------------------------------------------------ fit diagnostics
+def separation_direction(X: np.ndarray, y: np.ndarray) -> np.ndarray | None:
+    """A slope direction along which a cumulative (or binary) logit's likelihood keeps
+    rising, or None if there is none.
+
+    Solves the linear program: maximise sum over pairs (i, j) with y_i > y_j of
+    (x_i - x_j) b subject to (x_i - x_j) b >= 0 for every such pair and -1 <= b <= 1
+    (``scipy.optimize.linprog``, HiGHS). A positive optimum is quasi-complete separation:
+    the maximum-likelihood estimate does not exist (the thresholds absorb the intercept, so
+    a binary logit with an intercept is the case of two categories).
+
+    Parameters
+    ----------
+    X : ndarray, shape (n, p)
+        Design matrix without intercept.
+    y : ndarray, shape (n,)
+        Ordered responses.
+
+    Returns
+    -------
+    ndarray of shape (p,), or None
+    """
+    from scipy.optimize import linprog
+
+    X, y = np.asarray(X, float), np.asarray(y, float)
+    i, j = np.nonzero(y[:, None] > y[None, :])
+    if i.size == 0:
+        return None
+    D = np.unique(X[i] - X[j], axis=0)
+    D = D[np.any(D != 0, axis=1)]
+    if D.size == 0:
+        return None
+    res = linprog(-D.sum(axis=0), A_ub=-D, b_ub=np.zeros(len(D)),
+                  bounds=[(-1.0, 1.0)] * X.shape[1], method="highs")
+    if res.status != 0 or -res.fun <= 1e-9:
+        return None
+    return res.x
+
+
+def _fisher_information(theta: np.ndarray, X: np.ndarray, n_cat: int,
+                        weight: np.ndarray | None = None) -> tuple:
+    """Category probabilities and expected Fisher information of the cumulative logit.
+
+    ``theta`` is (thresholds, slopes); ``X`` (n, p) rows of covariates, each counted
+    ``weight`` times (default once). Returns ``pi`` (n, K) and I = sum_i w_i sum_c
+    G_ic G_ic^T / pi_ic, with G_ic the gradient of pi_ic with respect to ``theta``.
+    """
+    c, b = theta[:n_cat - 1], theta[n_cat - 1:]
+    F = expit(c[None, :] - (X @ b)[:, None])
+    F = np.concatenate([np.zeros((len(X), 1)), F, np.ones((len(X), 1))], axis=1)
+    f = F * (1 - F)  # logistic density at each cut; 0 at the two ends
+    pi = np.diff(F, axis=1)
+    K = n_cat
+    eye = np.eye(K + 1)[:, 1:K]  # d F_k / d c_m = f_k [k == m], cut k = 1..K-1
+    dF = np.concatenate([f[:, :, None] * eye[None], -f[:, :, None] * X[:, None, :]], axis=2)
+    G = np.diff(dF, axis=1)  # (n, K, P)
+    w = np.ones(len(X)) if weight is None else np.asarray(weight, float)
+    info = np.einsum("nkp,nkq->pq", G * (w[:, None] / np.maximum(pi, 1e-300))[..., None], G)
+    return pi, info
+
+
+def _unpack(z: np.ndarray, n_cat: int) -> np.ndarray:
+    """Thresholds from (first, log increments) and the slopes: unconstrained -> theta."""
+    c = z[0] + np.concatenate([[0.0], np.cumsum(np.exp(z[1:n_cat - 1]))])
+    return np.concatenate([c, z[n_cat - 1:]])
+
+
+def firth_cumulative_logit(X: np.ndarray, y: np.ndarray,
+                           start: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, bool]:
+    """Firth-penalised cumulative-logit (proportional-odds) fit.
+
+    Maximises l(theta) + 0.5 log det I(theta) (Firth 1993; the Jeffreys-prior penalty),
+    with the model P(y <= j) = expit(c_j - x b) of :func:`fit_proportional_odds`. The
+    penalty keeps the estimates finite under separation. For a binary response and one
+    dummy (a 2 x 2 table) the estimate of b is the log odds ratio with 0.5 added to every
+    cell.
+
+    Parameters
+    ----------
+    X : ndarray, shape (n, p)
+        Design without intercept; columns must not be constant.
+    y : ndarray, shape (n,)
+        Ordered responses; the categories are the distinct values present.
+    start : ndarray, shape (p,), optional
+        Starting slopes (default 0); the thresholds start at the empirical cumulative logits.
+
+    Returns
+    -------
+    thresholds : ndarray, shape (K - 1,)
+    slopes : ndarray, shape (p,)
+    converged : bool
+        ``scipy.optimize.minimize`` (BFGS) reports success, or its gradient is below 1e-4.
+    """
+    from scipy.optimize import minimize
+
+    X = np.asarray(X, float)
+    cats, yi = np.unique(np.asarray(y), return_inverse=True)
+    K = cats.size
+    # Rows with equal covariates share their probabilities: fit on the distinct patterns.
+    patterns, pat = np.unique(X, axis=0, return_inverse=True)
+    counts = np.zeros((len(patterns), K))
+    np.add.at(counts, (pat.ravel(), yi.ravel()), 1.0)
+
+    def objective(z):
+        pi, info = _fisher_information(_unpack(z, K), patterns, K, counts.sum(axis=1))
+        sign, logdet = np.linalg.slogdet(info)
+        if sign <= 0:
+            return np.inf
+        return -(np.sum(counts * np.log(np.maximum(pi, 1e-300))) + 0.5 * logdet)
+
+    cum = np.cumsum(np.bincount(yi, minlength=K))[:-1] / len(yi)
+    c0 = np.log(cum / (1 - cum))
+    z0 = np.concatenate([[c0[0]], np.log(np.maximum(np.diff(c0), 1e-3)),
+                         np.zeros(X.shape[1]) if start is None else np.asarray(start, float)])
+    with np.errstate(invalid="ignore", over="ignore"):  # inf where the information is singular
+        res = minimize(objective, z0, method="BFGS", options={"gtol": 1e-6, "maxiter": 2000})
+    theta = _unpack(res.x, K)
+    ok = bool(res.success or np.max(np.abs(res.jac)) < 1e-4)
+    return theta[:K - 1], theta[K - 1:], ok
+
+
 @dataclass(frozen=True)
 class OrdinalFit(_Frame):
     """Proportional-odds fit; array fields have shape (n_terms,), the rest are scalars.
 
-    ``se_cluster``/``p_cluster`` are cluster-robust by subject. ``flags`` lists
-    non-convergence or separation symptoms ("" if none).
+    Maximum likelihood (``coef``, ``se_model``, ``odds_ratio``) with its diagnostics
+    (``converged`` from statsmodels' ``mle_retvals``, ``hessian_condition``, ``separated``
+    from :func:`separation_direction`, ``flags``), and the Firth-penalised odds ratios
+    with subject-bootstrap percentile intervals that replace a p-value. ``pvalue`` is
+    NaN by rule (``pvalue_note`` says why; data/subject_responses.README.md).
     """
 
     term: np.ndarray
     coef: np.ndarray
     se_model: np.ndarray
-    se_cluster: np.ndarray
-    p_cluster: np.ndarray
     odds_ratio: np.ndarray
+    coef_firth: np.ndarray
+    odds_ratio_firth: np.ndarray
+    odds_ratio_firth_low: np.ndarray
+    odds_ratio_firth_high: np.ndarray
+    n_bootstrap_used: np.ndarray
+    pvalue: np.ndarray
     converged: bool
+    hessian_condition: float
+    separated: bool
     llf: float
     n_obs: int
     n_clusters: int
     flags: str
+    pvalue_note: str
     method: str
     thresholds: tuple[float, ...] = ()
 
@@ -93,16 +224,71 @@ def _flags(params: np.ndarray, bse: np.ndarray, converged: bool, caught: list,
     return "; ".join(out)
 
 
-def fit_proportional_odds(responses: pd.DataFrame) -> OrdinalFit:
+#: Condition number of the negative log-likelihood Hessian above which a fit is flagged.
+MAX_HESSIAN_CONDITION = 1e8
+
+PVALUE_NOTE = (
+    "not reported by rule: Wald z from ten subject clusters (cluster-robust errors need tens "
+    "of clusters) or from model errors that treat a subject's nine ratings as independent; "
+    "see the Firth odds ratios and their subject-bootstrap intervals, and the exact "
+    "Friedman and Wilcoxon tests")
+
+
+def hessian_condition(model, params: np.ndarray) -> float:
+    """Condition number of the negative log-likelihood Hessian; inf if not positive definite."""
+    ev = np.linalg.eigvalsh(-np.asarray(model.hessian(params), float))
+    return float(ev.max() / ev.min()) if ev.min() > 0 else float("inf")
+
+
+def bootstrap_firth(responses: pd.DataFrame, *, n_boot: int = 999, seed: int = 0,
+                    conf_level: float = 0.95) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Subject-level bootstrap of the Firth odds ratios: percentile interval per term.
+
+    The subjects are resampled with replacement (``np.random.default_rng(seed)``); each
+    resample is refitted by :func:`firth_cumulative_logit`. A term whose column is constant
+    in a resample (e.g. no athlete drawn) is not estimable there and is left out of that
+    term's interval; so is a resample whose fit does not converge.
+
+    Returns
+    -------
+    low, high : ndarray, shape (n_terms,)
+        Percentile interval of the odds ratio.
+    n_used : ndarray of int, shape (n_terms,)
+        Resamples that gave the term an estimate.
+    """
+    rng = np.random.default_rng(seed)
+    subjects = responses["subject"].unique()
+    by = {s: g for s, g in responses.groupby("subject")}
+    est = np.full((n_boot, len(TERMS)), np.nan)
+    X0 = design(responses).to_numpy()
+    _, full, _ = firth_cumulative_logit(X0, responses["response"].to_numpy())
+    for b in range(n_boot):
+        draw = pd.concat([by[s] for s in rng.choice(subjects, subjects.size)], ignore_index=True)
+        X = design(draw).to_numpy()
+        keep = np.ptp(X, axis=0) > 0
+        _, slopes, ok = firth_cumulative_logit(X[:, keep], draw["response"].to_numpy(),
+                                               start=full[keep])
+        if ok:
+            est[b, keep] = slopes
+    a = (1 - conf_level) / 2
+    low = np.array([np.exp(np.quantile(c[~np.isnan(c)], a)) for c in est.T])
+    high = np.array([np.exp(np.quantile(c[~np.isnan(c)], 1 - a)) for c in est.T])
+    return low, high, (~np.isnan(est)).sum(axis=0)
+
+
+def fit_proportional_odds(responses: pd.DataFrame, *, n_boot: int = 999,
+                          seed: int = 0) -> OrdinalFit:
     """Fit the cumulative-logit PO model: response ~ saddle height + joint + group.
 
     Notes
     -----
-    statsmodels ``OrderedModel(distr='logit')`` by BFGS. Model-based and
-    cluster-robust (by subject, ``cov_type='cluster'``, with statsmodels'
-    small-sample correction) standard errors are both reported; with only 10
-    clusters the robust errors are themselves imprecise and usually too small.
-    The 90 rows are not independent (9 per subject); no random effect is fitted
+    Maximum likelihood: statsmodels ``OrderedModel(distr='logit')`` by BFGS, with the
+    diagnostics of data/subject_responses.README.md (rule 3): ``mle_retvals['converged']``
+    and convergence warnings, the Hessian's condition number, the separation linear
+    program and the size of the coefficients. No p-value is reported (rule 4). Firth-
+    penalised odds ratios (:func:`firth_cumulative_logit`) with subject-bootstrap
+    percentile intervals (:func:`bootstrap_firth`, ``n_boot`` resamples, ``seed``) replace
+    it. The 90 rows are not independent (9 per subject); no random effect is fitted
     because statsmodels has no mixed ordinal model.
     """
     X = design(responses)
@@ -112,20 +298,32 @@ def fit_proportional_odds(responses: pd.DataFrame) -> OrdinalFit:
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         res = mod.fit(method="bfgs", maxiter=5000, disp=False)
-        rob = mod.fit(method="bfgs", maxiter=5000, disp=False, cov_type="cluster",
-                      cov_kwds={"groups": groups})
     k = len(TERMS)
     coef, se = res.params.to_numpy()[:k], res.bse.to_numpy()[:k]
-    se_c = rob.bse.to_numpy()[:k]
     converged = bool(res.mle_retvals["converged"])
+    cond = hessian_condition(mod, res.params.to_numpy())
+    sep = separation_direction(X.to_numpy(), responses["response"].to_numpy())
+    extra = ((f"Hessian condition {cond:.3g} > {MAX_HESSIAN_CONDITION:g}",)
+             if cond > MAX_HESSIAN_CONDITION else ())
+    if sep is not None:
+        extra += ("separation: the likelihood rises along slopes "
+                  + ", ".join(f"{t} {v:+.2g}" for t, v in zip(TERMS, sep, strict=True)
+                              if abs(v) > 1e-9),)
+    thr_f, coef_f, ok_f = firth_cumulative_logit(X.to_numpy(), responses["response"].to_numpy())
+    if not ok_f:
+        extra += ("Firth fit did not converge",)
+    low, high, used = bootstrap_firth(responses, n_boot=n_boot, seed=seed)
     return OrdinalFit(
-        term=np.asarray(TERMS), coef=coef, se_model=se, se_cluster=se_c,
-        p_cluster=2 * sps.norm.sf(np.abs(coef / se_c)), odds_ratio=np.exp(coef),
-        converged=converged, llf=float(res.llf), n_obs=int(res.nobs),
-        n_clusters=int(groups.max() + 1), flags=_flags(coef, se, converged, caught),
-        method="cumulative-logit proportional odds (statsmodels OrderedModel, BFGS); "
-               "p from cluster-robust (subject) Wald z, no multiplicity correction",
-        thresholds=tuple(mod.transform_threshold_params(res.params.to_numpy())[1:-1]))
+        term=np.asarray(TERMS), coef=coef, se_model=se, odds_ratio=np.exp(coef),
+        coef_firth=coef_f, odds_ratio_firth=np.exp(coef_f), odds_ratio_firth_low=low,
+        odds_ratio_firth_high=high, n_bootstrap_used=used, pvalue=np.full(k, np.nan),
+        converged=converged, hessian_condition=cond, separated=sep is not None,
+        llf=float(res.llf), n_obs=int(res.nobs), n_clusters=int(groups.max() + 1),
+        flags=_flags(coef, se, converged, caught, extra), pvalue_note=PVALUE_NOTE,
+        method="cumulative-logit proportional odds: maximum likelihood (statsmodels "
+               "OrderedModel, BFGS) with diagnostics; odds ratios Firth-penalised, 95 % "
+               f"percentile intervals from {n_boot} subject-bootstrap resamples (seed {seed})",
+        thresholds=tuple(thr_f))
 
 
 @dataclass(frozen=True)
@@ -153,9 +351,10 @@ def check_proportional_odds(responses: pd.DataFrame, fit: OrdinalFit) -> POCheck
     Notes
     -----
     ``statsmodels.api.Logit`` of 1[response > j] on a constant plus ``TERMS``,
-    j = 1..4. A formal Brant-type test is not attempted: it needs the binary
-    fits, which separate here. If no cut-point fit is usable, the verdict says
-    that proportional odds cannot be checked with these data.
+    j = 1..4, each checked for separation by :func:`separation_direction`. Coefficients
+    only: no p-value is computed from these fits. A formal Brant-type test is not
+    attempted: it needs the binary fits, which separate here. If no cut-point fit is
+    usable, the verdict says that proportional odds cannot be checked with these data.
     """
     X = sm.add_constant(design(responses))
     rows, n_ok = [], 0
@@ -171,6 +370,8 @@ def check_proportional_odds(responses: pd.DataFrame, fit: OrdinalFit) -> POCheck
             except Exception as exc:  # statsmodels raises on exact separation in some versions
                 b = s = np.full(len(TERMS), np.nan)
                 conv, err = False, (type(exc).__name__,)
+        if separation_direction(X.to_numpy()[:, 1:], yb.to_numpy()) is not None:
+            err += ("separation (linear program)",)
         fl = _flags(b, s, bool(conv), caught, err)
         ok = fl == ""
         n_ok += ok
@@ -245,7 +446,7 @@ def power_knee_95_vs_75(responses: pd.DataFrame, fit: OrdinalFit, *, n_grid=rang
     -----
     Method 1 ("PO simulation"): each simulated subject is athletic with the
     sample's proportion (2/10); knee ratings at 95 % and 75 % are drawn from the
-    fitted PO model's category probabilities, independently given covariates
+    Firth-penalised PO model's category probabilities, independently given covariates
     (the PO fit has no subject effect, so within-subject correlation is
     ignored, which makes this conservative for a paired test). Method 2
     ("resample observed differences"): the ten observed paired differences are
@@ -255,7 +456,7 @@ def power_knee_95_vs_75(responses: pd.DataFrame, fit: OrdinalFit, *, n_grid=rang
     attainable two-sided exact p is 2 / 2^m, so m >= 6 is needed at alpha = 0.05.
     """
     rng = np.random.default_rng(0) if rng is None else rng
-    beta = dict(zip(fit.term, fit.coef, strict=True))
+    beta = dict(zip(fit.term, fit.coef_firth, strict=True))
     p_ath = float((responses.drop_duplicates("subject")["group"] == "athletic").mean())
     knee = responses[responses["joint"] == "knee"].pivot(index="subject", columns="saddle_pct",
                                                          values="response")

@@ -228,10 +228,11 @@ def statistics_page(ctx: Context, subject_blocks: list[dict]) -> dict:
         found = []
         for r in fried.itertuples():
             ranks = dict(re.findall(r"([\d.]+)%: ([\d.]+)", str(r.mean_ranks)))
-            low = min(ranks, key=lambda k: float(ranks[k])) if ranks else "?"
-            high = max(ranks, key=lambda k: float(ranks[k])) if ranks else "?"
-            found.append(f"{r.joint} (Friedman p = {r.pvalue:.2g}, Kendall's W = "
-                         f"{r.kendalls_w:.2f}): rated lowest at {low} %, highest at {high} %")
+            lowest = min(ranks, key=lambda k: float(ranks[k])) if ranks else "?"
+            highest = max(ranks, key=lambda k: float(ranks[k])) if ranks else "?"
+            found.append(f"{r.joint} (Friedman exact p = {r.pvalue:.2g}, Kendall's W = "
+                         f"{r.kendalls_w:.2f}): rated lowest at {lowest} %, highest at "
+                         f"{highest} %")
         blocks.append(para("What was found. The ratings differ between saddle heights where p "
                            "is small: " + "; ".join(found) + ". What that can and cannot "
                            "support is said below."))
@@ -245,14 +246,28 @@ def statistics_page(ctx: Context, subject_blocks: list[dict]) -> dict:
         blocks.append(ctx.missing_block("Limitations statement", "results/stats/limitations.txt"))
     blocks += subject_blocks
     blocks.append(heading("Effect of saddle height", "sec-friedman"))
-    blocks.append(para("Friedman test per joint (within subject, three heights): a small p "
-                       "says the ratings differ between heights; Kendall's W (0-1) says how "
-                       "consistently the subjects rank them."))
+    ratio = ""
+    if fried is not None and "pvalue_asymptotic" in fried:
+        q = fried["pvalue_asymptotic"] / fried["pvalue"]
+        ratio = (f"; here it is {q.min():.0f} to {q.max():.0f} times the exact p, because "
+                 "ten subjects with many ties are far from the large-sample limit")
+    blocks.append(para(
+        "Friedman test per joint (within subject, three heights): a small p says the ratings "
+        "differ between heights; Kendall's W (0-1) says how consistently the subjects rank "
+        "them. The p-value is exact: under no effect of height each subject's ratings could "
+        "have come in any of their 3! orders, and the test counts, over all 6^10 arrangements "
+        "of the ten subjects (computed by convolution, not by listing them), how often the "
+        "statistic reaches the observed one. The chi-square approximation is shown beside it "
+        "and labelled asymptotic" + ratio + "."))
     if fried is not None:
-        f = fried[["joint", "chi2", "pvalue", "kendalls_w", "mean_ranks"]].copy()
-        f.columns = ["joint", "chi-square", "p", "Kendall's W", "mean rank per height"]
+        f = fried[[c for c in ("joint", "chi2", "pvalue", "pvalue_asymptotic", "kendalls_w",
+                               "mean_ranks") if c in fried]].copy()
+        f = f.rename(columns={"chi2": "chi-square", "pvalue": "p (exact)",
+                              "pvalue_asymptotic": "p (asymptotic)",
+                              "kendalls_w": "Kendall's W", "mean_ranks": "mean rank per height"})
         blocks.append(table(ctx, f, "Friedman test", label="tab-friedman",
-                            source="results/stats/friedman.csv", widths=[1, 1, 1, 1, 3]))
+                            source="results/stats/friedman.csv",
+                            widths=[*[1] * (len(f.columns) - 1), 3]))
     else:
         blocks.append(ctx.missing_block("Friedman test", "results/stats/friedman.csv"))
     pw = ctx.csv("results/stats/pairwise_wilcoxon.csv")
@@ -268,18 +283,37 @@ def statistics_page(ctx: Context, subject_blocks: list[dict]) -> dict:
     blocks.append(heading("Ordinal model", "sec-ordinal"))
     po = ctx.csv("results/stats/po_check.csv")
     fit = ctx.csv("results/stats/ordinal_fit.csv")
+    diag = ""
+    if fit is not None:
+        r0 = fit.iloc[0]
+        conv = str(r0["converged"]) == "True"
+        sep = str(r0["separated"]) == "True"
+        diag = (f"The maximum-likelihood fit {'converged' if conv else 'did not converge'}, "
+                f"its Hessian has condition number {float(r0['hessian_condition']):.3g}, and "
+                "the separation check (a linear program looking for a direction along "
+                "which the likelihood keeps rising) "
+                + ("found one, so the estimates do not exist. " if sep else
+                   "found none. "))
     blocks.append(para(
-        "A proportional-odds (cumulative logit) model of the ratings on saddle height, with "
-        "subject-clustered errors. With ten subjects and few rating levels, some cut-points "
-        "are separated (one height always rated above a level), which makes their "
-        "coefficients run off to infinity: odds ratios above about 1000 mean 'always', not a "
-        "measured size. "
+        "A proportional-odds (cumulative logit) model of the ratings on saddle height, joint "
+        "and group. " + diag
+        + "It reports no p-value, by a rule written before it was computed: its Wald tests "
+        "would rest either on errors clustered by subject, which need tens of clusters and "
+        "are far too small with ten, or on errors that treat a subject's nine ratings as "
+        "independent. What replaces it: odds ratios from the "
+        "Firth-penalised model, which stay finite even when a height separates the ratings, "
+        "with 95 % percentile intervals from resampling the ten subjects. Ten clusters make "
+        "those intervals rough, and odds ratios in the thousands mean 'nearly always', not a "
+        "measured size. The p-values on this page are the exact Friedman, Wilcoxon and "
+        "permutation tests. "
         + (f"Proportional-odds check: {po['verdict'].iloc[0]}." if po is not None else "")))
     if fit is not None:
-        t = fit[["term", "odds_ratio", "p_cluster", "flags"]].copy()
-        t.columns = ["term", "odds ratio", "p (cluster-robust)", "flags"]
+        t = fit[["term", "odds_ratio", "odds_ratio_firth", "odds_ratio_firth_low",
+                 "odds_ratio_firth_high", "flags"]].copy()
+        t.columns = ["term", "odds ratio (ML)", "odds ratio (Firth)", "low", "high", "flags"]
         blocks.append(table(ctx, t, "Proportional-odds fit", label="tab-ordinal",
-                            source="results/stats/ordinal_fit.csv", widths=[1.5, 1, 1, 3]))
+                            source="results/stats/ordinal_fit.csv",
+                            widths=[1.5, 1, 1, 1, 1, 3]))
     blocks.append(heading("Athletes, power and agreement", "sec-more-stats"))
     lines = []
     grp = ctx.csv("results/stats/group_permutation.csv")

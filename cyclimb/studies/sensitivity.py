@@ -28,6 +28,14 @@ OUTPUTS = {
     "hip_minus_ankle_Nm_ref": "hip - ankle average at 64 rpm [N m]",
     "knee_accel_slope_Nm_per_m_s2_ref": "knee average slope with acceleration [N m/(m/s^2)]",
     "knee_argmin_saddle_pct": "saddle height of least knee average [%]",
+    "knee_minus_ankle_at_claim_Nm_ref": "knee - ankle average at the claimed knee crossing "
+                                        "speed [N m] (signed)",
+    "hip_minus_ankle_at_claim_Nm_ref": "hip - ankle average at the claimed hip crossing "
+                                       "speed [N m] (signed)",
+    "knee_crosses_near_claim_ref": "claim indicator: knee crosses the ankle near its claimed "
+                                   "speed [1 or 0]",
+    "hip_crosses_near_claim_ref": "claim indicator: hip crosses the ankle near its claimed "
+                                  "speed [1 or 0]",
 }
 
 
@@ -40,7 +48,9 @@ class SobolResult:
     table : DataFrame
         One row per output and input: ``S1, S1_conf, ST, ST_conf`` (confidence half-widths
         at ``conf_level``), ``n_nan`` (model runs with an undefined output; indices are NaN
-        when it is non-zero).
+        when it is non-zero), ``constant`` (the output never varies over the design, so
+        every index is 0) and ``mean`` (the output's mean over the design: for an
+        indicator, the share of runs where the claim holds).
     n_runs : int
         Model evaluations, N (d + 2).
     """
@@ -100,7 +110,9 @@ def analyze(prob, Y, *, num_resamples=200, conf_level=0.95, seed=0) -> pd.DataFr
         si = sobol_analyze.analyze(prob, Y, calc_second_order=False, num_resamples=num_resamples,
                                    conf_level=conf_level, seed=seed)
     return pd.DataFrame({"input": prob["names"], "S1": si["S1"], "S1_conf": si["S1_conf"],
-                         "ST": si["ST"], "ST_conf": si["ST_conf"], "n_nan": n_nan})
+                         "ST": si["ST"], "ST_conf": si["ST_conf"], "n_nan": n_nan,
+                         "constant": bool(not n_nan and np.ptp(Y) == 0),
+                         "mean": float(np.mean(Y)) if not n_nan else np.nan})
 
 
 def _outputs(specs, x, cond, model, outputs, batch):
@@ -159,8 +171,8 @@ def sobol(specs, cond, *, model, n_base, seed, fixed=None, num_resamples=200, co
     n_base : int
         Saltelli base sample size N (a power of 2); N (d + 2) model runs.
     fixed : dict, optional
-        Discrete inputs held at one choice (e.g. a choice under which no studied saddle
-        height is reachable, which leaves every output undefined).
+        Discrete inputs held at one choice, on top of the sampling rule: only the option
+        combinations :func:`cyclimb.studies.uncertainty.admissible` keeps are sampled.
     jobs : int
         Worker processes for the model runs (:func:`evaluate`) and the bootstraps, one per
         output; results do not depend on it.
@@ -175,7 +187,7 @@ def sobol(specs, cond, *, model, n_base, seed, fixed=None, num_resamples=200, co
     """
     from tqdm.auto import tqdm
 
-    specs = fix_inputs(uq.model_inputs(specs, model), fixed or {})
+    specs = fix_inputs(uq.admissible(specs, model).specs, fixed or {})
     prob, U, x = design(specs, n_base, seed=seed)
     n = len(U)
     Y = evaluate(specs, x, cond, model=model, outputs=(*outputs, "reachable_ref"), batch=batch,

@@ -49,15 +49,24 @@ OPTION_INPUTS = ("foot_reference", "saddle_definition", "pedal_load", "travel_di
                  "knee_branch", "com_location", "quadratic_constant")
 
 
+#: How an input's range is justified: taken from the named source, or chosen (reason given).
+RANGE_KINDS = ("cited", "chosen")
+
+
 @dataclass(frozen=True)
 class InputSpec:
-    """One uncertain input: ``uniform`` (low, high) or ``discrete`` (choices, equal weight)."""
+    """One uncertain input: ``uniform`` (low, high) or ``discrete`` (choices, equal weight).
+
+    ``range_kind`` is ``cited`` (the range comes from ``source``) or ``chosen`` (no source
+    gives it; ``source`` states the reason).
+    """
 
     name: str
     distribution: str
     parameters: tuple
     unit: str
     source: str
+    range_kind: str = "cited"
 
     @property
     def varies(self) -> bool:
@@ -77,7 +86,8 @@ class InputSpec:
 
 def read_inputs(name: str = "uncertainty_inputs.csv") -> tuple[InputSpec, ...]:
     """Input specifications from ``data/<name>`` (columns name, distribution, parameters,
-    unit, source); raises ``ValueError`` on an unknown distribution or a missing source."""
+    unit, source, range_kind); raises ``ValueError`` on an unknown distribution, a missing
+    source or a range kind other than ``cited`` or ``chosen``."""
     t = io.read_csv(name).fillna("")
     specs = []
     for row in t.itertuples():
@@ -92,13 +102,122 @@ def read_inputs(name: str = "uncertainty_inputs.csv") -> tuple[InputSpec, ...]:
             raise ValueError(f"input {row.name}: unknown distribution {row.distribution!r}")
         if not str(row.source).strip():
             raise ValueError(f"input {row.name} names no source")
-        specs.append(InputSpec(row.name, row.distribution, params, str(row.unit), row.source))
+        kind = str(getattr(row, "range_kind", ""))
+        if kind not in RANGE_KINDS:
+            raise ValueError(f"input {row.name}: range_kind must be one of "
+                             f"{', '.join(RANGE_KINDS)}, got {kind!r}")
+        specs.append(InputSpec(row.name, row.distribution, params, str(row.unit), row.source,
+                               kind))
     return tuple(specs)
 
 
 def model_inputs(specs, model) -> tuple[InputSpec, ...]:
     """The inputs that ``model`` uses (options outside MODEL_OPTIONS[model] are dropped)."""
     return tuple(s for s in specs if s.name not in OPTION_INPUTS or s.name in MODEL_OPTIONS[model])
+
+
+#: Saddle heights [%] every sampled option combination must close at for the Table 4.1
+#: rider (conclusions (iii) recreation heights; 75 % is the sensitivity reference).
+ADMISSIBLE_HEIGHTS_PCT = (72.0, 75.0)
+
+
+@dataclass(frozen=True)
+class Admissible:
+    """The option combinations sampled, and what the sampling rule left out.
+
+    Attributes
+    ----------
+    specs : tuple of InputSpec
+        The model's inputs with each option's choices cut to the admissible ones.
+    table : DataFrame
+        One row per option choice: ``kept``, ``highest_closing_pct`` (the highest height
+        the Table 4.1 rider's linkage closes under the combinations with that choice) and
+        ``reason``; the scalar columns ``n_combinations``, ``n_excluded`` and
+        ``share_excluded`` (equal-weight probability of the option grid left out).
+    top_pct : dict
+        Resolved combination (tuple of choice indices into the cut specs, in
+        MODEL_OPTIONS order) -> highest height it closes at, capped at 100 %.
+    """
+
+    specs: tuple
+    table: object
+    top_pct: dict
+
+    @property
+    def share_excluded(self) -> float:
+        return float(self.table["share_excluded"].iloc[0])
+
+
+def _closing_top(model, opts, heights) -> float:
+    """Highest height [%] of the reach interval holding every one of ``heights``; NaN if the
+    Table 4.1 rider's linkage under ``opts`` does not close at all of them."""
+    from cyclimb.model.solver import reachable_saddle
+
+    for lo, hi in reachable_saddle(model, opts).intervals:
+        if all(lo <= h <= hi for h in heights):
+            return float(hi)
+    return float("nan")
+
+
+def admissible(specs, model, *, heights=ADMISSIBLE_HEIGHTS_PCT) -> Admissible:
+    """Cut the model's option choices to the combinations whose linkage closes at
+    ``heights`` for the Table 4.1 rider (data/uncertainty_README.md, sampling rule).
+
+    Raises
+    ------
+    ValueError
+        If no combination is admissible, or the admissible ones are not the product of
+        per-option choices (their weights would then need a joint rule nobody declared).
+    """
+    import pandas as pd
+
+    specs = model_inputs(specs, model)
+    by = {s.name: s for s in specs}
+    names = [o for o in MODEL_OPTIONS[model] if o in by]
+    grid = list(product(*(range(len(by[o].parameters)) for o in names)))
+    top = {}
+    for combo in grid:
+        opts = Options(**{o: by[o].parameters[c] for o, c in zip(names, combo, strict=True)})
+        top[combo] = _closing_top(model, opts.resolve(model), heights)
+    ok = {c for c, t in top.items() if not np.isnan(t)}
+    if not ok:
+        raise ValueError(f"model {model}: no option combination closes the linkage at "
+                         f"{', '.join(f'{h:g}' for h in heights)} % for the Table 4.1 rider")
+    keep = {o: sorted({c[i] for c in ok}) for i, o in enumerate(names)}
+    if len(ok) != int(np.prod([len(v) for v in keep.values()])):
+        raise ValueError(f"model {model}: the option combinations that close at "
+                         f"{', '.join(f'{h:g}' for h in heights)} % are not a product of "
+                         "per-option choices; declare joint weights before sampling them")
+    rows = []
+    for i, o in enumerate(names):
+        for c, choice in enumerate(by[o].parameters):
+            tops = [t for combo, t in top.items() if combo[i] == c and not np.isnan(t)]
+            kept = c in keep[o]
+            hi = max(tops) if tops else max(
+                (float(r[1]) for combo in grid if combo[i] == c
+                 for r in _reach_of(model, by, names, combo)), default=float("nan"))
+            rows.append({"model": model, "option": o, "choice": choice, "kept": kept,
+                         "highest_closing_pct": hi,
+                         "reason": ("closes at " if kept else "does not close at ")
+                         + " and ".join(f"{h:g}" for h in heights)
+                         + " % for the Table 4.1 rider"
+                         + ("" if kept else f" (highest closing height {hi:.2f} %)"
+                            if np.isfinite(hi) else " (closes at no height)")})
+    table = pd.DataFrame(rows).assign(n_combinations=len(grid), n_excluded=len(grid) - len(ok),
+                                      share_excluded=(len(grid) - len(ok)) / len(grid))
+    cut = tuple(replace(s, parameters=tuple(s.parameters[c] for c in keep[s.name]))
+                if s.name in keep else s for s in specs)
+    top_cut = {tuple(keep[o].index(c) for o, c in zip(names, combo, strict=True)):
+               min(100.0, top[combo]) for combo in ok}
+    return Admissible(specs=cut, table=table, top_pct=top_cut)
+
+
+def _reach_of(model, by, names, combo):
+    """Reach intervals [%] of one combination for the Table 4.1 rider."""
+    from cyclimb.model.solver import reachable_saddle
+
+    opts = Options(**{o: by[o].parameters[c] for o, c in zip(names, combo, strict=True)})
+    return reachable_saddle(model, opts.resolve(model)).intervals
 
 
 def unit_samples(d: int, start: int, stop: int, *, seed: int) -> np.ndarray:
@@ -113,6 +232,18 @@ def unit_samples(d: int, start: int, stop: int, *, seed: int) -> np.ndarray:
               for b in range(b0, b1)]
     U = np.concatenate(blocks) if blocks else np.empty((0, d))
     return U[start - b0 * BLOCK: stop - b0 * BLOCK]
+
+
+def cadence_heights(specs, U, x, top_pct: dict, model) -> np.ndarray:
+    """Claims' saddle height [%] of each sample: uniform from the input's low end to the
+    highest height its option combination closes at (``top_pct``, :class:`Admissible`),
+    at most the input's high end. Same unit column as the plain uniform draw."""
+    i = [s.name for s in specs].index("cadence_saddle_pct")
+    lo, hi = specs[i].parameters
+    names = [o for o in MODEL_OPTIONS[model] if o in x]
+    combos = np.stack([np.asarray(x[o]) for o in names], axis=1)
+    top = np.array([top_pct[tuple(int(v) for v in c)] for c in combos])
+    return lo + U[:, i] * (np.minimum(hi, top) - lo)
 
 
 def from_unit(specs, U) -> dict:
@@ -133,6 +264,10 @@ class Conditions:
     cadence_accel: float
     sobol_saddle_pct: float
     n_angles: int = 72
+    #: Section 4.5's knee and hip crossing speeds [rpm] and the claims' tolerance [rpm]: the
+    #: signed gaps and claim indicators of the sensitivity analysis are taken there.
+    claimed_crossing_rpm: tuple = (50.0, 64.0)
+    crossing_tolerance_rpm: float = 5.0
 
 
 def _segments(x, sel, opts) -> anthropometry.Segments:
@@ -228,25 +363,38 @@ def _first_upward_crossing(grid, d):
     return np.where(has, x, np.nan)
 
 
-def _cadence_family(M, cond: Conditions, a1: float, tag: str, *, crossings=True) -> dict:
+def _cadence_family(M, cond: Conditions, a1: float, tag: str, *, crossings=True,
+                    at_claims=False) -> dict:
     """Cadence and acceleration outputs from the three solves (r1, a0), (r2, a0), (r1, a0+a1).
 
     ``crossings=False`` skips the cadence grid (the costly part) and returns no crossing.
+    ``at_claims=True`` adds, for knee and hip, the signed gap to the ankle average at the
+    joint's claimed crossing speed (``*_minus_ankle_at_claim_Nm``) and the claim indicator
+    (``*_crosses_near_claim``: 1 if the average first rises through the ankle's within the
+    tolerance of that speed, 0 if not, NaN if unreachable; needs ``crossings``).
     """
     w1, w2 = rpm_to_rad_s(cond.claim_rpm) ** 2, rpm_to_rad_s(cond.rpm[-1]) ** 2
     w = rpm_to_rad_s(cond.rpm) ** 2
-    out, avg_rpm, avg_acc = {}, {}, {}
+    out, avg_rpm, avg_acc, slope_w = {}, {}, {}, {}
     for j, name in enumerate(("ankle", "knee", "hip")):
         base = M[j, :, 0]
         Mw, Mx = (M[j, :, 1] - base) / (w2 - w1), (M[j, :, 2] - base) / a1
+        slope_w[name] = (base, Mw)
         if crossings:
             avg_rpm[name] = _averages(base, Mw, w - w1)
         avg_acc[name] = _averages(base, Mx, cond.accel - cond.cadence_accel)
         out[f"{name}_mean_abs_Nm_{tag}"] = np.mean(np.abs(base), axis=-1)
-    for name in ("knee", "hip"):
+    for name, claimed in zip(("knee", "hip"), cond.claimed_crossing_rpm, strict=True):
         if crossings:
             d = avg_rpm[name] - avg_rpm["ankle"]
             out[f"{name}_crossing_rpm_{tag}"] = _first_upward_crossing(cond.rpm, d)
+        if at_claims:
+            dw = np.array([rpm_to_rad_s(claimed) ** 2 - w1])
+            gap = (_averages(*slope_w[name], dw) - _averages(*slope_w["ankle"], dw))[:, 0]
+            out[f"{name}_minus_ankle_at_claim_Nm_{tag}"] = gap
+            x = np.nan_to_num(out[f"{name}_crossing_rpm_{tag}"], nan=np.inf)
+            out[f"{name}_crosses_near_claim_{tag}"] = np.where(
+                np.isnan(gap), np.nan, np.abs(x - claimed) <= cond.crossing_tolerance_rpm)
         out[f"{name}_minus_ankle_Nm_{tag}"] = (out[f"{name}_mean_abs_Nm_{tag}"]
                                                - out[f"ankle_mean_abs_Nm_{tag}"])
         out[f"{name}_accel_slope_Nm_per_m_s2_{tag}"] = (
@@ -261,7 +409,8 @@ def outcomes(specs, x, cond: Conditions, *, model, cadence=True) -> dict:
     """Averages, optima and raw claim flags of every sample, each array shape (n,).
 
     ``*_cad``: at ``cadence_saddle_pct`` (the claims); ``*_ref``: at ``sobol_saddle_pct``
-    (a fixed reference height for the sensitivity analysis; no cadence crossings). NaN
+    (a fixed reference height for the sensitivity analysis, with the signed gaps and claim
+    indicators at the claimed crossing speeds). NaN
     marks unreachable samples. ``cadence=False`` skips the ``*_cad`` outputs (and claims).
     """
     n = len(np.asarray(x["H"]))
@@ -278,7 +427,7 @@ def outcomes(specs, x, cond: Conditions, *, model, cadence=True) -> dict:
     out = {"reachable_cad": ok[:, 0], "reachable_ref": ok[:, 3]}
     if cadence:
         out |= _cadence_family(M[:, :, 0:3], cond, a1, "cad")
-    out |= _cadence_family(M[:, :, 3:6], cond, a1, "ref", crossings=False)
+    out |= _cadence_family(M[:, :, 3:6], cond, a1, "ref", at_claims=True)
     avg = np.mean(np.abs(M[:, :, 6:]), axis=-1)  # (3, n, S)
     ok_s = ok[:, 6:]
     order = np.argsort(cond.saddle_pct)
@@ -352,12 +501,16 @@ def conditions_from_config(cfg: dict) -> Conditions:
     """
     c = cfg["conditions"]
     r = c["cadence_rpm"]
+    cl = cfg.get("claims") or {}
+    claimed = (float(cl.get("knee_crossing_rpm", 50.0)), float(cl.get("hip_crossing_rpm", 64.0)))
     return Conditions(rpm=np.arange(r["start"], r["stop"] + r["step"] / 2, r["step"], dtype=float),
                       claim_rpm=float(c["claim_rpm"]), accel=np.asarray(c["accel_m_s2"], float),
                       saddle_pct=np.asarray(c["saddle_pct"], float),
                       saddle_accel=float(c["saddle_accel_m_s2"]),
                       cadence_accel=float(c["cadence_accel_m_s2"]),
-                      sobol_saddle_pct=float(c["sobol_saddle_pct"]), n_angles=int(cfg["n_angles"]))
+                      sobol_saddle_pct=float(c["sobol_saddle_pct"]), n_angles=int(cfg["n_angles"]),
+                      claimed_crossing_rpm=claimed,
+                      crossing_tolerance_rpm=float(cl.get("cadence_tolerance_rpm", 5.0)))
 
 
 def chunk_bounds(n_samples: int, n_chunks: int, chunk: int) -> tuple[int, int]:
@@ -372,17 +525,24 @@ def run(specs, cond: Conditions, claim_cfg: dict, *, model, seed, start, stop, b
         progress=False) -> np.ndarray:
     """Inputs, outcomes and claim flags of samples ``start:stop`` as one structured array.
 
+    Only the admissible option combinations are sampled (:func:`admissible`), and the
+    claims' saddle height is drawn up to the highest height each combination closes at
+    (:func:`cadence_heights`).
+
     Evaluated ``batch`` samples at a time, so memory stays bounded (about
     ``batch * len(cond.rpm) * n_angles * 8`` bytes per temporary).
     """
     from tqdm.auto import tqdm
 
-    specs = model_inputs(specs, model)
+    adm = admissible(specs, model)
+    specs = adm.specs
     parts = []
     for b0 in tqdm(range(start, stop, batch), disable=not progress, unit="batch",
                    desc=f"{model} {start}:{stop}"):
         b1 = min(b0 + batch, stop)
-        x = from_unit(specs, unit_samples(len(specs), b0, b1, seed=seed))
+        U = unit_samples(len(specs), b0, b1, seed=seed)
+        x = from_unit(specs, U)
+        x["cadence_saddle_pct"] = cadence_heights(specs, U, x, adm.top_pct, model)
         out = outcomes(specs, x, cond, model=model)
         cols = {"sample": np.arange(b0, b1)} | x | out | claims(out, claim_cfg)
         parts.append(_structured(cols))

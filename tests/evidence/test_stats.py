@@ -24,7 +24,7 @@ def responses():
 
 @pytest.fixture(scope="module")
 def fit(responses):
-    return co.fit_proportional_odds(responses)
+    return co.fit_proportional_odds(responses, n_boot=40)
 
 
 # ------------------------------------------------------------------ transcription
@@ -121,6 +121,38 @@ def test_kendalls_w_perfect_agreement():
     assert cs.kendalls_w(q, n=5, k=3) == pytest.approx(1.0, abs=1e-12)
 
 
+def _friedman_p_by_enumeration(x):
+    """P(Q >= Q_obs) over every within-block permutation, by brute force (small n only)."""
+    import itertools
+
+    q_obs, _ = sps.friedmanchisquare(*x.T)
+    qs = []
+    for perms in itertools.product(*(list(itertools.permutations(r)) for r in x)):
+        y = np.array(perms, float)
+        with np.errstate(all="ignore"):
+            qs.append(sps.friedmanchisquare(*y.T)[0])
+    qs = np.array(qs)
+    return np.mean(qs >= q_obs * (1 - 1e-9))
+
+
+@pytest.mark.parametrize("x", [
+    [[1, 2, 3], [1, 2, 3], [1, 3, 2], [2, 1, 3]],  # no ties
+    [[1, 1, 3], [2, 1, 3], [1, 2, 2], [3, 1, 2], [2, 2, 4]],  # ties within blocks
+    [[2, 1, 5], [3, 1, 5], [2, 1, 4], [2, 2, 2]],  # one block tied throughout
+])
+def test_friedman_exact_equals_full_enumeration(x):
+    x = np.asarray(x, float)
+    assert cs.friedman_exact_p(x) == pytest.approx(_friedman_p_by_enumeration(x), rel=1e-12)
+
+
+def test_friedman_exact_floor_and_asymptotic_differs():
+    # 10 blocks all ranking identically (no ties): only the 6 arrangements in which every
+    # block has the same order reach the observed Q, so p = 6 / 6^10 = 6^-9
+    x = np.tile([1.0, 2.0, 3.0], (10, 1))
+    assert cs.friedman_exact_p(x) == pytest.approx(6.0 ** -9, rel=1e-9)
+    assert sps.friedmanchisquare(*x.T)[1] == pytest.approx(np.exp(-10), rel=1e-9)  # chi2(2)
+
+
 def test_friedman_on_responses(responses):
     f = cs.friedman_by_joint(responses).to_frame().set_index("joint")
     assert (f["n_subjects"] == 10).all()
@@ -128,6 +160,8 @@ def test_friedman_on_responses(responses):
     # knee: 75 % ranked lowest by every subject -> mean rank exactly 1
     assert "75%: 1.00" in f.loc["knee", "mean_ranks"]
     assert (f["pvalue"] < 0.001).all()
+    assert (f["pvalue"] != f["pvalue_asymptotic"]).all()
+    assert f["method"].str.contains("exact").all() and f["method"].str.contains("asymptotic").all()
 
 
 def test_rank_biserial_tiny():
@@ -204,10 +238,50 @@ def test_group_permutation(responses):
 def test_ordinal_fit(fit):
     f = fit.to_frame().set_index("term")
     assert fit.converged and fit.n_obs == 90 and fit.n_clusters == 10
+    assert np.isfinite(fit.hessian_condition) and fit.hessian_condition > 1
     assert np.all(np.diff(fit.thresholds) > 0)  # cut-points must be ordered
     # direction of the saddle effects: 40 % worst, then 95 %, 75 % best (Friedman ranks)
     assert f.loc["saddle_40", "coef"] > f.loc["saddle_95", "coef"] > 0
-    assert np.all(np.isfinite(f["se_cluster"]))
+    # no p-value from the model, by rule; the Firth odds ratios and intervals replace it
+    assert f["pvalue"].isna().all() and "not reported" in fit.pvalue_note
+    assert (f["odds_ratio_firth_low"] <= f["odds_ratio_firth"]).all()
+    assert (f["odds_ratio_firth"] <= f["odds_ratio_firth_high"]).all()
+    # Firth shrinks every ML coefficient towards 0 here (bias reduction)
+    assert (np.abs(f["coef_firth"]) < np.abs(f["coef"])).all()
+
+
+def test_separation_direction_finds_and_clears():
+    x = np.array([[0.0], [0.0], [1.0], [1.0]])
+    assert co.separation_direction(x, np.array([1, 1, 2, 2])) is not None  # x orders y
+    assert co.separation_direction(x, np.array([1, 2, 1, 2])) is None  # overlap
+    # quasi-complete: x = 1 only ever rated 3, x = 0 rated 1-3
+    xq = np.array([[0.0], [0.0], [0.0], [1.0], [1.0]])
+    b = co.separation_direction(xq, np.array([1, 2, 3, 3, 3]))
+    assert b is not None and b[0] > 0
+
+
+def _two_by_two(a, b, c, d):
+    """Rows of a 2 x 2 table: x = 1 with a successes, b failures; x = 0 with c, d."""
+    x = np.repeat([1.0, 1.0, 0.0, 0.0], [a, b, c, d])[:, None]
+    y = np.repeat([2, 1, 2, 1], [a, b, c, d])
+    return x, y
+
+
+@pytest.mark.parametrize("cells", [(7, 3, 2, 8), (5, 0, 2, 6), (4, 4, 1, 9)])
+def test_firth_two_by_two_adds_half_to_every_cell(cells):
+    # Saturated binary logit: Firth's estimate is the log odds ratio of the table with 0.5
+    # added to each cell (finite also when a cell is empty, i.e. under separation).
+    a, b, c, d = cells
+    _, slope, ok = co.firth_cumulative_logit(*_two_by_two(a, b, c, d))
+    expected = np.log((a + 0.5) * (d + 0.5) / ((b + 0.5) * (c + 0.5)))
+    assert ok and slope[0] == pytest.approx(expected, abs=1e-4)
+
+
+def test_firth_bootstrap_is_seeded(responses):
+    one = co.bootstrap_firth(responses, n_boot=20, seed=3)
+    two = co.bootstrap_firth(responses, n_boot=20, seed=3)
+    for u, v in zip(one, two, strict=True):
+        assert np.array_equal(u, v)
 
 
 def test_po_check_reports_separation(responses, fit):
@@ -216,6 +290,7 @@ def test_po_check_reports_separation(responses, fit):
     assert set(f["cutpoint"]) == {"> 1", "> 2", "> 3", "> 4"}
     assert (~f["usable"]).all() == po.verdict.startswith("proportional odds cannot be checked")
     assert (f.loc[~f["usable"], "flags"] != "").all()  # every unusable fit says why
+    assert "pvalue" not in f.columns  # coefficients only
 
 
 def test_power(responses, fit):

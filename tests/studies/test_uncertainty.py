@@ -230,3 +230,88 @@ def test_distribution_summary_counts_nan(specs):
     d = uq.summarise_distributions(arr, model="consistent").set_index("output")
     assert (d["n_finite"] + d["n_nan"] == 200).all()
     assert isinstance(d, pd.DataFrame)
+
+
+# ------------------------------------------------------------------ sampling rule
+def test_admissible_excludes_the_choices_that_cannot_close(specs):
+    """Consistent: the horizontal foot does not reach 75 % under any saddle reading (at most
+    72.06 %, with hip_to_pedal), so half of the equal-weight option grid (every combination
+    with it) is left out; printed: eq. 3.39 reaches at most 54.10 %, again half."""
+    for model, option, dropped in (("consistent", "foot_reference", "horizontal"),
+                                   ("printed", "quadratic_constant", "eq3.39")):
+        a = uq.admissible(specs, model)
+        t = a.table.set_index(["option", "choice"])
+        n_grid = int(np.prod([len(s.parameters) for s in uq.model_inputs(specs, model)
+                              if s.name in uq.MODEL_OPTIONS[model]]))
+        assert t["n_combinations"].iloc[0] == n_grid
+        assert not t.loc[(option, dropped), "kept"]
+        assert t.loc[(option, dropped), "highest_closing_pct"] < 75
+        assert a.share_excluded == pytest.approx(0.5, abs=1e-12)
+        assert t["n_excluded"].iloc[0] == n_grid // 2
+        cut = {s.name: s for s in a.specs}
+        assert dropped not in cut[option].parameters
+        # every kept combination reaches the heights; its top is capped at 100 %
+        assert all(75 <= v <= 100 for v in a.top_pct.values())
+
+
+def test_admissible_refuses_a_rule_that_excludes_everything(specs):
+    with pytest.raises(ValueError, match="no option combination"):
+        uq.admissible(specs, "consistent", heights=(5.0, 150.0))
+
+
+def test_cadence_heights_stay_where_the_combination_closes(specs):
+    a = uq.admissible(specs, "consistent")
+    U = uq.unit_samples(len(a.specs), 0, 500, seed=9)
+    x = uq.from_unit(a.specs, U)
+    h = uq.cadence_heights(a.specs, U, x, a.top_pct, "consistent")
+    names = [o for o in uq.MODEL_OPTIONS["consistent"] if o in x]
+    top = np.array([a.top_pct[tuple(int(x[o][i]) for o in names)] for i in range(500)])
+    assert np.all(h >= 72) and np.all(h <= top + 1e-12)
+    # the vertical saddle reading closes up to 82.89 %: its samples stay below
+    vert = x["saddle_definition"] == list(
+        {s.name: s for s in a.specs}["saddle_definition"].parameters).index("vertical")
+    assert vert.any() and h[vert].max() <= 82.9
+
+
+def test_sampling_rule_leaves_few_samples_undefined(specs):
+    arr = uq.run(specs, small_conditions(), CLAIMS, model="consistent", seed=3, start=0,
+                 stop=200)
+    # without the rule about 69 % were undefined; only sampled riders larger or smaller than
+    # the Table 4.1 rider can still fail to close near the top height
+    assert 1 - arr["reachable_cad"].mean() < 0.1
+    assert arr["reachable_ref"].all()
+
+
+def test_signed_gap_and_indicator_at_claim(specs):
+    """The signed gap at the claimed 50 rpm equals a direct solve's knee - ankle average,
+    and the indicator is 1 exactly when the crossing lies within the tolerance."""
+    s = uq.model_inputs(specs, "consistent")
+    x = thesis_point("consistent", s)
+    out = uq.outcomes(s, x, small_conditions(step=1), model="consistent")
+    r = solve(50.0, 0.0, 75.0, 0.0, model="consistent")
+    gap = r.mean_abs("knee") - r.mean_abs("ankle")
+    np.testing.assert_allclose(out["knee_minus_ankle_at_claim_Nm_ref"], gap, atol=1e-9)
+    kx = out["knee_crossing_rpm_ref"][0]
+    expect = float(np.isfinite(kx) and abs(kx - 50) <= 5)
+    assert out["knee_crosses_near_claim_ref"][0] == expect
+
+
+def test_range_kind_is_required_and_checked(tmp_path, monkeypatch, specs):
+    kinds = {s.name: s.range_kind for s in specs}
+    assert set(kinds.values()) == {"cited", "chosen"}
+    assert kinds["l_x"] == kinds["mu"] == "chosen" and kinds["F_R"] == "cited"
+    t = io.read_csv("uncertainty_inputs.csv")
+    t.loc[0, "range_kind"] = "guessed"
+    monkeypatch.setattr(uq.io, "read_csv", lambda name: t)
+    with pytest.raises(ValueError, match="range_kind"):
+        uq.read_inputs()
+
+
+def test_sobol_of_a_constant_indicator_is_zero_and_says_so(specs):
+    res = sa.sobol(specs, small_conditions(), model="consistent", n_base=16, seed=5,
+                   outputs=("knee_crosses_near_claim_ref", "knee_minus_ankle_at_claim_Nm_ref"),
+                   num_resamples=20)
+    t = res.table.set_index("output")
+    ind = t.loc["knee_crosses_near_claim_ref"]
+    assert ind["constant"].all() == (ind["ST"] == 0).all()
+    assert not t.loc["knee_minus_ankle_at_claim_Nm_ref", "constant"].any()

@@ -92,14 +92,16 @@ rule uq_sobol:
 rule uncertainty:
     input:
         nb="results/notebooks/src/uncertainty.ipynb",
+        inputs=f"data/{UQ['inputs']}",
         tables=expand(
             "results/uncertainty/{model}/{t}.csv", model=UQ["models"], t=UQ_TABLES
         ),
         samples=expand("results/uncertainty/{model}/samples.npy", model=UQ["models"]),
         averages=expand("results/sweeps/{model}/averages.csv", model=UQ["models"]),
-        code=FIGURE_CODE,
+        code=[*FIGURE_CODE, *UQ_CODE],
     output:
         nb="results/notebooks/uncertainty.ipynb",
+        excluded="results/uncertainty/excluded.csv",
         figs=expand(
             "figures/uncertainty/{fig}.{ext}",
             fig=REGISTERED["uncertainty"],
@@ -114,6 +116,7 @@ rule uncertainty:
         sweeps_dir=lambda wc, input: folder(folder(input.averages[0])),
         fig_dir=lambda wc, output: folder(output.figs[0]),
         models=",".join(UQ["models"]),
+        inputs=UQ["inputs"],
         saddle=",".join(str(s) for s in UQ["conditions"]["saddle_pct"]),
         formats=FORMATS_ARG,
     shell:
@@ -121,5 +124,6 @@ rule uncertainty:
             "-p uq_dir {params.uq_dir:q} -p sweeps_dir {params.sweeps_dir:q} "
             "-p fig_dir {params.fig_dir:q} "
             "-p models {params.models} -p saddle_pct {params.saddle} "
+            "-p inputs {params.inputs} -p excluded_csv {output.excluded:q} "
             "-p formats {params.formats} > {log} 2>&1"
         )
