@@ -161,6 +161,56 @@ def headline_figure(ctx: Context) -> dict:
         missing="figures/report/headline_fig4_36.png")
 
 
+#: The section 4.4 claim that orders the joints at every crank speed (hip > knee > ankle).
+ORDERING_CLAIM = "C4.4-01"
+#: Monte Carlo claims of the headline (cyclimb.studies.uncertainty.CLAIMS): joint -> name.
+CROSSING_CLAIMS = {"knee": "knee_crosses_ankle_near_claim", "hip": "hip_crosses_ankle_near_claim"}
+
+
+def headline_evidence(ctx: Context, claims, models) -> list[dict]:
+    """The evidence next to the headline figure: the Monte Carlo probability of each
+    claimed crossing with its exact interval, and section 4.4's ordering, which already
+    excludes section 4.5's crossings."""
+    parts = []
+    cond = ctx.csv("results/report/headline_conditions.csv")
+    claimed = ({r.joint: r.claimed_rpm for r in cond.drop_duplicates("joint").itertuples()}
+               if cond is not None else {})
+    for model in models or ["consistent", "printed"]:
+        t = ctx.csv(f"results/uncertainty/{model}/claims.csv")
+        if t is None:
+            continue
+        t = t.set_index("claim")
+        texts = []
+        for joint, name in CROSSING_CLAIMS.items():
+            if name not in t.index:
+                continue
+            r = t.loc[name]
+            at = f" at {claimed[joint]:g} rpm" if joint in claimed else ""
+            texts.append(f"the {joint} crossing{at} in {int(r.n_holds)} of {int(r.n_defined)} "
+                         f"samples (probability {r.probability:.3g}, 95 % interval "
+                         f"{r.ci_low:.3g}-{r.ci_high:.3g})")
+        if texts:
+            parts.append(f"{model} model: " + "; ".join(texts))
+    blocks = []
+    if parts:
+        blocks.append(para(
+            "How sure is the missing crossing? Over the Monte Carlo samples of every unstated "
+            "input (rider size, segment fractions, friction, hip offset, pedal force and the "
+            "open readings), the claimed crossing within the claims' tolerance appears for "
+            + "; ".join(parts) + ". The intervals are exact (Clopper-Pearson). ",
+            ref("uncertainty", "Uncertainty.")))
+    if claims is not None and ORDERING_CLAIM in set(claims["id"]):
+        v = _verdicts_of(claims, (ORDERING_CLAIM,), models)[ORDERING_CLAIM]
+        blocks.append(para(
+            f"The thesis contradicts itself here. Section 4.4 states that the hip moment is "
+            f"the highest of the three, followed by the knee, at every crank speed of its "
+            f"figures ({ORDERING_CLAIM}: " + ", ".join(f"{m} model {v[m]}" for m in models)
+            + "). If the knee and hip averages stay above the ankle's at every speed, neither "
+            "can cross it, so section 4.4 already rules out the crossings section 4.5 reads "
+            "off Fig 4.36. ", ref("claims", "Every claim, by section.")))
+    return blocks
+
+
 def summary_page(ctx: Context) -> dict:
     """The first page. Its "not built" list is added by `cyclimb.report.build`."""
     blocks: list[dict] = []
@@ -191,6 +241,7 @@ def summary_page(ctx: Context) -> dict:
         saddle_finding(claims, models) if claims is not None else None,
         subjects_finding(ctx)) if f]
     blocks.append(headline_figure(ctx))  # on the first screen, under the verdict
+    blocks += headline_evidence(ctx, claims, models)
     if findings:
         blocks.append(heading("Headline findings", "sec-findings"))
         blocks.append(bullets(findings))
