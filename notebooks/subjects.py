@@ -65,16 +65,22 @@ stats.describe(responses, by="saddle_pct").to_frame().to_csv(out / "descriptives
 
 # %% [markdown]
 # ## Within-subject effect of saddle height: Friedman, pairwise Wilcoxon (Holm)
+# The Friedman p-value is exact (all 6^10 within-subject orderings, by convolution); the
+# chi-square approximation is shown beside it, labelled asymptotic.
 
 # %%
 friedman = stats.friedman_by_joint(responses).to_frame()
 friedman.to_csv(out / "friedman.csv", index=False)
 pairwise = stats.pairwise_wilcoxon(responses).to_frame()
 pairwise.to_csv(out / "pairwise_wilcoxon.csv", index=False)
-friedman[["joint", "chi2", "pvalue", "kendalls_w", "mean_ranks"]]
+friedman[["joint", "chi2", "pvalue", "pvalue_asymptotic", "kendalls_w", "mean_ranks"]]
 
 # %% [markdown]
 # ## Ordinal model (proportional odds) and its check
+# Convergence, the Hessian's condition number and a separation check are written to the
+# table. No p-value is reported from this model (ten subject clusters; rules in
+# `data/subject_responses.README.md`): Firth-penalised odds ratios with subject-bootstrap
+# intervals take its place.
 
 # %%
 fit = stats_ordinal.fit_proportional_odds(responses)
@@ -83,7 +89,10 @@ po = stats_ordinal.check_proportional_odds(responses, fit)
 po.to_frame().to_csv(out / "po_check.csv", index=False)
 limits = stats_ordinal.limitations_statement(po.verdict)
 (out / "limitations.txt").write_text(limits + "\n")
-print(fit.flags or "no convergence/separation flags", "|", po.verdict)
+print(f"converged: {fit.converged}, Hessian condition: {fit.hessian_condition:.3g}, "
+      f"separated: {fit.separated}", "|", fit.flags or "no flags", "|", po.verdict)
+fit.to_frame()[["term", "odds_ratio", "odds_ratio_firth", "odds_ratio_firth_low",
+                "odds_ratio_firth_high"]]
 print(limits)
 
 # %% [markdown]

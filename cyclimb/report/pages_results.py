@@ -249,8 +249,10 @@ def statistics_page(ctx: Context, subject_blocks: list[dict]) -> dict:
     ratio = ""
     if fried is not None and "pvalue_asymptotic" in fried:
         q = fried["pvalue_asymptotic"] / fried["pvalue"]
-        ratio = (f"; here it is {q.min():.0f} to {q.max():.0f} times the exact p, because "
-                 "ten subjects with many ties are far from the large-sample limit")
+        span = (f"{q.min():.0f}" if round(q.min()) == round(q.max()) else
+                f"{q.min():.0f} to {q.max():.0f}")
+        ratio = (f"; here it is {span} times the exact p, because ten subjects with many "
+                 "ties are far from the large-sample limit")
     blocks.append(para(
         "Friedman test per joint (within subject, three heights): a small p says the ratings "
         "differ between heights; Kendall's W (0-1) says how consistently the subjects rank "

@@ -23,7 +23,7 @@ from .conftest import REPO, snakemake, tracked_copy
 
 MODEL_READERS = {"sweep", "friction_table", "reach_table", "model_averages", "saddle_scan",
                  "segments_table", "reading_sweeps", "measured_loads", "published_study",
-                 "constant_power", "uq_chunk", "uq_sobol", "explore_notebook",
+                 "constant_power", "uq_chunk", "uq_sobol", "uncertainty", "explore_notebook",
                  "linkage_animation", "report_figures", "report"}
 #: Both models on one figure, per family (the reduced config selects figures of each).
 OVERLAYS = {f"{family}_overlay" for family in ("profiles", "acceleration", "cadence", "saddle",
@@ -45,7 +45,7 @@ READERS = {
     "data/table_summary_rows.csv": {"subjects", "report"},
     "data/external_sources.csv": {"measured_loads", "published_study", "report"},
     "data/published_values.csv": {"published_study", "validation", "report"},
-    "data/uncertainty_inputs.csv": {"uq_chunk", "uq_sobol", "report"},
+    "data/uncertainty_inputs.csv": {"uq_chunk", "uq_sobol", "uncertainty", "report"},
     "data/reference_curves/pending.csv": {"validation", *OVERLAYS},
     "data/reference_curves/schema.json": {"validation"},
     "data/errata.csv": {"report"},

@@ -93,6 +93,7 @@ rule uncertainty:
     input:
         nb="results/notebooks/src/uncertainty.ipynb",
         inputs=f"data/{UQ['inputs']}",
+        data=MODEL_DATA,  # the sampling rule's table closes the Table 4.1 rider's linkage
         tables=expand(
             "results/uncertainty/{model}/{t}.csv", model=UQ["models"], t=UQ_TABLES
         ),
