@@ -27,6 +27,7 @@ REQUIREMENTS_TEST := environment/requirements-test.txt
 REQUIREMENTS_SLURM := environment/requirements-slurm.txt
 TEST_STAMP := $(VENV)/.installed-test
 ENV_YML := environment/environment.yml
+BINDER_REQUIREMENTS := binder/requirements.txt
 KERNEL := cyclimb
 BENCHMARKS := $(sort $(wildcard benchmarks/*.py))
 
@@ -113,7 +114,7 @@ endif
 
 # Re-resolve the lock from requirements.in in a throwaway venv, so nothing installed by
 # hand in .venv leaks into it; then regenerate environment.yml from the new lock.
-lock: ## rebuild environment/requirements.txt (and environment.yml) from requirements.in
+lock: ## rebuild environment/requirements.txt (and environment.yml, binder/requirements.txt) from requirements.in
 	@$(CHECK_PYTHON)
 	tmp=$$(mktemp -d /tmp/cyclimb-lock.XXXXXX); \
 	trap 'rm -rf "$$tmp"' EXIT; \
@@ -124,10 +125,12 @@ lock: ## rebuild environment/requirements.txt (and environment.yml) from require
 	  "$$tmp/venv/bin/python" -m pip freeze --exclude-editable; } > "$$tmp/requirements.txt"; \
 	mv "$$tmp/requirements.txt" $(REQUIREMENTS)
 	$(MAKE) --no-print-directory env-yml
-	@echo "updated $(REQUIREMENTS) and $(ENV_YML); review with git diff, then make (rebuilds .venv)"
+	@echo "updated $(REQUIREMENTS), $(ENV_YML) and $(BINDER_REQUIREMENTS); review with git diff, then make (rebuilds .venv)"
 
-# environment.yml is generated, never edited: every == pin of requirements.txt under
-# pip:, plus the package itself (-e .. is relative to environment/, where conda runs pip).
+# environment.yml and binder/requirements.txt are generated, never edited: every == pin of
+# requirements.txt, under pip: in environment.yml plus the package itself (-e .. is relative
+# to environment/, where conda runs pip); binder/requirements.txt is the pins alone (Binder's
+# repo2docker installs it, then binder/postBuild installs the package and the kernel).
 define ENV_YML_SCRIPT
 import pathlib
 req = pathlib.Path("$(REQUIREMENTS)")
@@ -153,10 +156,18 @@ lines += [f"      - {pin}" for pin in pins]
 lines += ["      - -e ..", ""]
 pathlib.Path("$(ENV_YML)").write_text("\n".join(lines))
 print(f"wrote $(ENV_YML): {len(pins)} pins from $(REQUIREMENTS)")
+binder = [
+    "# Binder (repo2docker) installs this with pip. GENERATED, do not edit: run make env-yml",
+    "# (make lock also runs it), which copies every == pin of environment/requirements.txt;",
+    "# tests/workflow/test_compendium.py checks that the two files agree. binder/postBuild",
+    "# then installs the package and the cyclimb kernel; binder/runtime.txt picks Python 3.11.",
+]
+pathlib.Path("$(BINDER_REQUIREMENTS)").write_text("\n".join(binder + pins + [""]))
+print(f"wrote $(BINDER_REQUIREMENTS): {len(pins)} pins from $(REQUIREMENTS)")
 endef
 export ENV_YML_SCRIPT
 
-env-yml: ## regenerate environment/environment.yml from requirements.txt
+env-yml: ## regenerate environment/environment.yml and binder/requirements.txt from requirements.txt
 	$(PYTHON) -c "$$ENV_YML_SCRIPT"
 
 clean: ## remove pipeline outputs (results/, logs/, figures/*/, report/_build, .snakemake/); keeps .venv

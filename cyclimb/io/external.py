@@ -106,6 +106,9 @@ class ExternalSource:
         Expected lower-case hex sha256 of the file.
     reference : str
         Citation of the data.
+    licence : str
+        The licence the source states for the file (an SPDX identifier and how it applies),
+        or ``"none stated"``; never inferred.
     licence_note : str
         Where the copy comes from and under which terms.
     """
@@ -115,6 +118,7 @@ class ExternalSource:
     url: str
     sha256: str
     reference: str
+    licence: str
     licence_note: str
 
 

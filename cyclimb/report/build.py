@@ -175,6 +175,24 @@ def config_blocks(col: colophon_mod.Colophon) -> list[dict]:
             {"kind": "code", "language": "yaml", "text": col.config_yaml or "{}\n"}]
 
 
+def citation_blocks(ctx: Context, col: colophon_mod.Colophon) -> list[dict]:
+    """How to cite the software and the thesis, read from ``CITATION.cff``, and the licences."""
+    text = ctx.text("CITATION.cff")
+    if text is None:
+        return [heading("How to cite", "sec-cite"),
+                para("CITATION.cff is missing from this checkout, so this build cannot say "
+                     "how to cite it.")]
+    cite = colophon_mod.citation(text)
+    software = cite.software + (f" Commit {col.commit}." if col.commit else "")
+    return [heading("How to cite", "sec-cite"), para(cite.message),
+            bullets([software, *cite.references]),
+            para("From CITATION.cff (Citation File Format 1.2.0). Licences: the code "
+                 f"{cite.licence} (LICENSE); this report's text, figures and tables "
+                 f"{colophon_mod.OUTPUT_LICENCE}; quotations of the thesis remain quotations, "
+                 "with their source; measured data keep their sources' licences "
+                 "(data/external_sources.csv).")]
+
+
 def colophon_page(ctx: Context, col: colophon_mod.Colophon) -> dict:
     """Commit, build date, configuration, key package versions and input hashes.
 
@@ -197,6 +215,7 @@ def colophon_page(ctx: Context, col: colophon_mod.Colophon) -> dict:
         para(f"Built from git commit {col.commit or '(not a git checkout)'}. "
              + (dirty if col.commit else "")),
         para(f"Build date: {col.date}; source: {col.epoch_source}."),
+        *citation_blocks(ctx, col),
         *config_blocks(col),
         heading("Packages", "sec-packages"),
         para(f"{len(col.packages)} installed packages; the top-level ones are listed, all of "

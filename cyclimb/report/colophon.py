@@ -170,3 +170,81 @@ def colophon(root: str | os.PathLike, inputs: Iterable[str | os.PathLike], *,
         packages=package_versions(),
         inputs=input_hashes(root, inputs),
     )
+
+
+#: The licence of what the pipeline generates (figures, tables, the report's own text); the
+#: code's is the ``license`` of CITATION.cff (LICENSE). Quotations of the thesis stay the
+#: thesis's, measured data keep their sources' licences (data/external_sources.csv).
+OUTPUT_LICENCE = "CC-BY-4.0"
+
+
+@dataclass(frozen=True)
+class Citation:
+    """How to cite the software, as its ``CITATION.cff`` (Citation File Format 1.2.0) says.
+
+    Attributes
+    ----------
+    message : str
+        The file's ``message`` to the reader.
+    software : str
+        The software itself, one line: authors, title, version, type.
+    references : tuple of str
+        Each entry of ``references`` (the thesis it reproduces), one line each.
+    licence : str
+        The software's ``license`` (SPDX identifier), or ``"not stated"``.
+    """
+
+    message: str
+    software: str
+    references: tuple[str, ...]
+    licence: str
+
+
+def _names(authors: Sequence[Mapping] | None) -> str:
+    """CFF persons as ``family, given`` and entities by ``name``, joined by semicolons."""
+    names = []
+    for a in authors or []:
+        if a.get("family-names"):
+            family = " ".join(p for p in (a.get("name-particle"), a["family-names"]) if p)
+            names.append(f"{family}, {a['given-names']}" if a.get("given-names") else family)
+        elif a.get("name"):
+            names.append(str(a["name"]))
+    return "; ".join(names) or "authors not stated"
+
+
+def _entry(work: Mapping) -> str:
+    """One CFF work (the root or a reference) as one line; only the fields it states."""
+    year = work.get("year") or str(work.get("date-released") or "")[:4]
+    bits = [f"{_names(work.get('authors'))}" + (f" ({year})." if year else "."),
+            f"{str(work['title']).rstrip('.')}."]
+    if work.get("version"):
+        bits.append(f"Version {work['version']}.")
+    kind = " ".join(str(k) for k in (work.get("thesis-type"), work.get("type")) if k)
+    place = (work.get("institution") or {}).get("name")
+    bits.append(f"[{kind}]" + (f", {place}." if place else "."))
+    if work.get("doi"):
+        bits.append(f"doi:{work['doi']}")
+    elif work.get("url") or work.get("repository-code"):
+        bits.append(str(work.get("url") or work["repository-code"]))
+    return " ".join(bits)
+
+
+def citation(text: str) -> Citation:
+    """Read how to cite the software from the text of its ``CITATION.cff``.
+
+    The software's line is built from the file's root fields (``authors``, ``title``,
+    ``version``, ``type``, ``doi`` or ``url``), each reference's from its own; a field the
+    file does not state is left out, never filled in.
+    """
+    cff = yaml.safe_load(text) or {}
+    if not isinstance(cff, Mapping) or not cff.get("title"):
+        raise ValueError("CITATION.cff has no title: not a Citation File Format file")
+    root = {**cff, "type": cff.get("type", "software")}
+    licence = cff.get("license")
+    licences = [str(x) for x in ([licence] if isinstance(licence, str) else licence or [])]
+    return Citation(
+        message=str(cff.get("message", "")).strip(),
+        software=_entry(root),
+        references=tuple(_entry(ref) for ref in cff.get("references") or []),
+        licence=" or ".join(licences) if licences else "not stated",
+    )

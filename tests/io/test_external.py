@@ -52,7 +52,8 @@ def fake_table(tmp_path, payload_sha):
     table = tmp_path / "sources.csv"
     pd.DataFrame([{"id": "fake", "relative_path": "sub/fake.bin",
                    "url": "https://example.invalid/fake.bin", "sha256": payload_sha,
-                   "reference": "test", "licence_note": "test"}]).to_csv(table, index=False)
+                   "reference": "test", "licence": "test", "licence_note": "test"}]
+                 ).to_csv(table, index=False)
     return table
 
 
@@ -65,7 +66,7 @@ def test_sources_table_lists_the_four_files_with_sha256():
     assert set(table) == {"kautz1991_normal", "kautz1991_tangential", "park_caldwell_mat",
                           "park_caldwell_csv"}
     for s in table.values():
-        assert len(s.sha256) == 64 and s.reference and s.licence_note
+        assert len(s.sha256) == 64 and s.reference and s.licence and s.licence_note
         assert s.url == "" or "/" + s.relative_path.split("/")[-1] in s.url
 
 

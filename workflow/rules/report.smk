@@ -66,6 +66,7 @@ rule report:
     input:
         products=report_products,
         data=sorted(str(p) for p in Path("data").glob("*.csv")),
+        citation="CITATION.cff",  # the colophon says how to cite it
         config=sorted(str(p) for p in Path("config").glob("*.yaml")),
         sources=REPORT_SOURCES,
         code=REPORT_CODE,
