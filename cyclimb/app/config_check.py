@@ -346,10 +346,25 @@ def _check_uncertainty(config) -> None:
 
 
 def _check_mirror(config, root: Path) -> None:
+    """The measured-data mirror, however given (config ``external_mirror``, else
+    ``$CYCLIMB_EXTERNAL_MIRROR``), is a folder holding every file with its sha256."""
+    import os
+
+    from cyclimb.io import external
+
     value = config.get("external_mirror")
     if value and not (root / value).is_dir():
         fail("external_mirror", value, f"no such folder {root / value}; use \"\" to "
                                         f"download the files")
+    env = os.environ.get(external.MIRROR_ENV, "").strip()
+    if not value and not env:
+        return  # download (offline: the validation says it was skipped)
+    given = "config external_mirror" if value else f"${external.MIRROR_ENV}"
+    mirror = external.resolve_mirror(value, root=root)
+    try:
+        external.check_mirror(mirror, given_as=given)
+    except external.MirrorError as err:
+        raise ConfigError(str(err)) from None
 
 
 def check(config: Mapping, *, figure_ids: Sequence[str] = (), root: str | Path = ".") -> None:

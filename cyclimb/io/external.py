@@ -90,6 +90,11 @@ class ChecksumError(ValueError):
     """A file's sha256 differs from the one recorded in ``external_sources.csv``."""
 
 
+class MirrorError(ValueError):
+    """A mirror folder was given and cannot serve a file: the folder does not exist, lacks
+    the file, or holds it with another sha256. Never a reason to skip: the run stops."""
+
+
 @dataclass(frozen=True)
 class ExternalSource:
     """One row of ``data/external_sources.csv``.
@@ -147,6 +152,31 @@ def _check(path: Path, src: ExternalSource) -> Path:
     return path
 
 
+def check_mirror(mirror: str | os.PathLike, *, table: str | Path | None = None,
+                 given_as: str = "mirror") -> None:
+    """Every file of ``table`` is in ``mirror`` with its recorded sha256.
+
+    Raises
+    ------
+    MirrorError
+        One line naming ``given_as`` (how the mirror was given, e.g. the config key) and
+        the first folder or file that is missing or whose sha256 differs.
+    """
+    mirror = Path(mirror)
+    if not mirror.is_dir():
+        raise MirrorError(f"{given_as} {mirror}: no such folder; fix the path, or leave it "
+                          f"empty (unset) to download the files")
+    for src in sources(table):
+        path = mirror / src.relative_path
+        if not path.is_file():
+            raise MirrorError(f"{given_as} {mirror} has no {src.relative_path} ({src.id})")
+        actual = sha256(path)
+        if actual != src.sha256:
+            raise MirrorError(f"{given_as}: {path}: sha256 {actual} does not match "
+                              f"{src.sha256} recorded for {src.id!r} in external_sources.csv; "
+                              f"the mirror's copy is corrupt or a different version")
+
+
 def fetch(id: str, *, mirror: str | Path | None = None, cache_dir: str | Path | None = None,
           table: str | Path | None = None, timeout: float = 30.0) -> Path:
     """Return a local, checksum-verified path to an external data file.
@@ -173,29 +203,46 @@ def fetch(id: str, *, mirror: str | Path | None = None, cache_dir: str | Path | 
 
     Raises
     ------
+    MirrorError
+        A mirror was given and its folder does not exist, it lacks the file, or its copy has
+        a different sha256: the caller must stop, not skip.
     ChecksumError
-        The mirror's copy, or the downloaded file, has a different sha256. A bad
-        download is deleted: it is written to a temporary file in the cache folder and
-        renamed into place only after the check passes; folders this call created for a
-        download that failed are removed again.
+        The downloaded file has a different sha256. A bad download is deleted: it is
+        written to a temporary file in the cache folder and renamed into place only after
+        the check passes; folders this call created for a download that failed are removed
+        again.
     ExternalDataUnavailable
-        The mirror lacks the file, the file has no public address, or the download
-        fails (e.g. offline).
+        No mirror was given and the file has no public address, or the download fails
+        (e.g. offline). A cached copy whose sha256 does not match is removed first and the
+        message says so ("cached copy ... corrupt").
     """
     src = source(id, table=table)
     if mirror is not None:
+        if not Path(mirror).is_dir():
+            raise MirrorError(f"mirror {mirror}: no such folder; fix the path (config "
+                              f"external_mirror or ${MIRROR_ENV}), or leave both empty to "
+                              f"download the files")
         path = Path(mirror) / src.relative_path
         if not path.is_file():
-            raise ExternalDataUnavailable(f"{id!r}: mirror {mirror} has no {src.relative_path}")
-        return _check(path, src)
+            raise MirrorError(f"{id!r}: mirror {mirror} has no {src.relative_path}")
+        try:
+            return _check(path, src)
+        except ChecksumError as err:
+            raise MirrorError(f"{err} (in the mirror)") from None
 
     cache_dir = default_cache() if cache_dir is None else Path(cache_dir)
     target = cache_dir / "external" / src.relative_path
-    if target.is_file() and sha256(target) == src.sha256:
-        return target
+    corrupt = ""
+    if target.is_file():
+        actual = sha256(target)
+        if actual == src.sha256:
+            return target
+        target.unlink()  # never kept: a later run must not trust it
+        corrupt = (f"cached copy {target} corrupt (sha256 {actual} does not match "
+                   f"{src.sha256}), removed; ")
     if not src.url:
         raise ExternalDataUnavailable(
-            f"{id!r} has no public address (it is derived, see licence_note in "
+            f"{id!r}: {corrupt}no public address (it is derived, see licence_note in "
             f"external_sources.csv) and no mirror was given"
         )
     created = [d for d in (target.parent, *target.parent.parents) if not d.exists()]
@@ -211,7 +258,7 @@ def fetch(id: str, *, mirror: str | Path | None = None, cache_dir: str | Path | 
                         out.write(block)
             except (urllib.error.URLError, OSError) as err:
                 raise ExternalDataUnavailable(
-                    f"{id!r}: cannot download {src.url} ({err}); give a mirror folder "
+                    f"{id!r}: {corrupt}cannot download {src.url} ({err}); give a mirror folder "
                     f"(config external_mirror or ${MIRROR_ENV}) or go online"
                 ) from err
         _check(tmp, src)

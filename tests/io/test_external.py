@@ -21,6 +21,8 @@ from cyclimb.io.external import (
     PARK_CALDWELL_COLUMNS,
     ChecksumError,
     ExternalDataUnavailable,
+    MirrorError,
+    check_mirror,
     default_cache,
     fetch,
     load_kautz,
@@ -84,13 +86,48 @@ def test_corrupted_mirror_copy_raises(mirror, tmp_path, offline):
     data = bytearray((mirror / "kautz1991" / "Kautz1991a.csv").read_bytes())
     data[10] ^= 1  # flip one bit
     target.write_bytes(bytes(data))
-    with pytest.raises(ChecksumError, match="sha256.*kautz1991_normal"):
+    with pytest.raises(MirrorError, match="sha256.*kautz1991_normal.*in the mirror"):
         fetch("kautz1991_normal", mirror=bad)
+    with pytest.raises(MirrorError, match="given as X: .*Kautz1991a.csv: sha256"):
+        check_mirror(bad, given_as="given as X")
 
 
-def test_missing_file_in_mirror_is_unavailable(tmp_path, offline):
-    with pytest.raises(ExternalDataUnavailable, match="has no kautz1991/Kautz1991a.csv"):
+def test_missing_file_in_mirror_stops(tmp_path, offline):
+    with pytest.raises(MirrorError, match="has no kautz1991/Kautz1991a.csv"):
         fetch("kautz1991_normal", mirror=tmp_path)
+    with pytest.raises(MirrorError, match="has no kautz1991/Kautz1991a.csv"):
+        check_mirror(tmp_path)
+
+
+def test_missing_mirror_folder_stops(tmp_path, offline):
+    with pytest.raises(MirrorError, match="no/such/folder: no such folder"):
+        fetch("kautz1991_normal", mirror=tmp_path / "no" / "such" / "folder")
+    assert not issubclass(MirrorError, (ExternalDataUnavailable, ChecksumError, OSError))
+
+
+def test_studies_stop_on_a_bad_mirror_instead_of_skipping(tmp_path, offline):
+    from cyclimb.studies import measured
+
+    with pytest.raises(MirrorError, match="no such folder"):
+        measured.measured_study(str(tmp_path / "missing"), saddle_pct=np.array([75.0]),
+                                kautz_cadence_rpm=64.0, kautz_cadence_source="test")
+
+
+def test_corrupt_cached_copy_is_named_removed_and_fetched_again(tmp_path, monkeypatch,
+                                                                offline):
+    payload = b"measured pedal forces"
+    table = fake_table(tmp_path, hashlib.sha256(payload).hexdigest())
+    cached = tmp_path / "cache" / "external" / "sub" / "fake.bin"
+    cached.parent.mkdir(parents=True)
+    cached.write_bytes(b"measured pedal forceZ")  # one byte changed
+    with pytest.raises(ExternalDataUnavailable,
+                       match=r"'fake': cached copy .*fake.bin corrupt \(sha256 .* does not "
+                             r"match .*\), removed; cannot download"):
+        fetch("fake", cache_dir=tmp_path / "cache", table=table)
+    assert not cached.exists()
+    cached.write_bytes(b"measured pedal forceZ")
+    serve(monkeypatch, payload)
+    assert fetch("fake", cache_dir=tmp_path / "cache", table=table).read_bytes() == payload
 
 
 def test_offline_without_mirror_raises_unavailable(tmp_path, offline):

@@ -12,6 +12,7 @@ import json
 import math
 import re
 import shlex
+import shutil
 
 import pytest
 import yaml
@@ -261,21 +262,57 @@ def test_readme_big_run_configfile_plans(workdir, tmp_path):
     big.unlink()
 
 
-def test_empty_mirror_on_the_command_line_plans(workdir):
+def test_empty_mirror_on_the_command_line_plans(workdir, tmp_path):
     """Download mode: `--config external_mirror=` passes one empty word to the steps that
     fetch the measured data (no mirror in the environment either)."""
     env = snakemake_env()
-    env.pop("CYCLIMB_EXTERNAL_MIRROR", None)
+    shared = env.pop("CYCLIMB_EXTERNAL_MIRROR", None)
+    if not shared:
+        pytest.skip("no external-data mirror to copy (set CYCLIMB_EXTERNAL_MIRROR)")
     proc = snakemake("-n", "-p", "--config", "external_mirror=", "--forcerun", "measured_loads",
                      "published_study", "results/validation/consistent/measured_status.csv",
                      "results/validation/consistent/published_model_values.csv", cwd=workdir,
                      env=env)
     assert "pipeline measured --mirror '' --saddle" in proc.stdout
     assert "--mirror '' --published" in proc.stdout
-    env["CYCLIMB_EXTERNAL_MIRROR"] = "/some/mirror"  # the variable names the mirror
+    some = tmp_path / "some_mirror"
+    shutil.copytree(shared, some)
+    env["CYCLIMB_EXTERNAL_MIRROR"] = str(some)  # the variable names the mirror
     proc = snakemake("-n", "-p", "--forcerun", "measured_loads",
                      "results/validation/consistent/measured_status.csv", cwd=workdir, env=env)
-    assert "pipeline measured --mirror /some/mirror --saddle" in proc.stdout
+    assert f"pipeline measured --mirror {some} --saddle" in proc.stdout
+
+
+@pytest.mark.parametrize("how", ["env", "config"])
+@pytest.mark.parametrize("case", ["no_folder", "wrong_sha256", "missing_file"])
+def test_a_bad_mirror_stops_snakemake_with_one_line(workdir, tmp_path, how, case):
+    env = snakemake_env()
+    shared = env.pop("CYCLIMB_EXTERNAL_MIRROR", None)
+    if not shared:
+        pytest.skip("no external-data mirror to copy (set CYCLIMB_EXTERNAL_MIRROR)")
+    mirror = tmp_path / "mirror"
+    if case != "no_folder":
+        shutil.copytree(shared, mirror)
+        target = mirror / "kautz1991" / "Kautz1991a.csv"
+        if case == "missing_file":
+            target.unlink()
+        else:
+            data = bytearray(target.read_bytes())
+            data[10] ^= 1
+            target.write_bytes(bytes(data))
+    args = ["-n"]
+    if how == "env":
+        env["CYCLIMB_EXTERNAL_MIRROR"] = str(mirror)
+    else:
+        args += ["--config", f"external_mirror={mirror}"]
+    proc = snakemake(*args, cwd=workdir, env=env, check=False)
+    assert proc.returncode == 1
+    assert "Traceback" not in proc.stdout + proc.stderr
+    lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("error:")]
+    words = {"no_folder": "no such folder", "wrong_sha256": "does not match",
+             "missing_file": "has no kautz1991/Kautz1991a.csv"}[case]
+    assert len(lines) == 1 and words in lines[0] and str(mirror) in lines[0], proc.stderr
+    assert ("$CYCLIMB_EXTERNAL_MIRROR" if how == "env" else "external_mirror") in lines[0]
 
 
 @pytest.mark.parametrize("override,message", [
