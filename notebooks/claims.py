@@ -25,7 +25,8 @@
 # %% tags=["parameters"]
 sweeps_dir: str = "../results/sweeps"  # <model>/{profiles,averages,saddle_scan}.csv and
 # <model>/readings/; friction, reach and segments tables
-out_dir: str = "../results/claims"  # claims_results.csv, summary.csv, reading_sensitivity.csv
+out_dir: str = "../results/claims"  # claims_results.csv, summary.csv, reading_sensitivity.csv,
+# diagnostic.csv
 models: str = "printed,consistent"  # comma-separated
 claims_csv: str = "../data/claims.csv"  # the ledger
 responses_csv: str = "../data/subject_responses.csv"  # Tables 3.1-3.6 (section 4.10 claims)
@@ -53,6 +54,19 @@ results = claims.evaluate(ledger, tables, readings=readings)
 io.write_csv(results, out / "claims_results.csv")
 io.write_csv(claims.summary(results), out / "summary.csv")
 io.write_csv(claims.reading_sensitivity(results), out / "reading_sensitivity.csv")
+
+# %% [markdown]
+# ## Can each claim's check come out false?
+#
+# Every claim over both models and every reading: how often its check fails. A claim the
+# ledger marks "not diagnostic" must never fail; if one does, the mark is wrong and the
+# notebook stops (rule: `data/claims_README.md`, "Claims that cannot fail").
+
+# %%
+diagnostic = claims.diagnostic_table(results, ledger)
+io.write_csv(diagnostic, out / "diagnostic.csv")
+claims.check_marks(diagnostic)
+diagnostic[diagnostic["finding"].str.startswith(("not diagnostic", "holds"))]
 
 # %% [markdown]
 # ## Verdict counts per model and saddle height of the crank-speed figures

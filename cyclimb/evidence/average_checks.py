@@ -16,6 +16,7 @@ from cyclimb.evidence.claim_tables import (
     as_list,
     conditions,
     label,
+    reach_limits,
     rows_at,
 )
 
@@ -167,17 +168,68 @@ def saddle_trend(t, **args):
     return out.result()
 
 
+#: How far [percentage points of the leg length] the linkage must close beyond the edge
+#: of the heights computed for an extremum there to count as "at the grid edge": the step
+#: at which the pipeline picks the nearest reachable height (data/claims_README.md).
+EDGE_STEP_PCT = 0.1
+
+
+def _heights(t, table, cond, joint, want=None):
+    """(thesis height, computed height, mean |M|) of the reachable rows at ``cond``,
+    ascending; ``want`` keeps the listed thesis heights only."""
+    rows = rows_at(t, table, cond)
+    rows = rows[rows["reachable"].astype(bool)]
+    if want is not None:
+        rows = rows[np.isin(rows["saddle_pct"].to_numpy(float), want)]
+    pct = rows["saddle_pct"].to_numpy(float)
+    comp = rows["saddle_computed_pct"].to_numpy(float) if "saddle_computed_pct" in rows \
+        else pct
+    order = np.argsort(pct)
+    return pct[order], comp[order], rows[f"{joint}_mean_abs_Nm"].to_numpy(float)[order]
+
+
+def _edge(i, n, computed, limits) -> bool:
+    """True if index ``i`` of ``n`` ascending heights is an edge the linkage closes beyond."""
+    if i not in (0, n - 1):
+        return False
+    if limits is None:  # no reach table: whether the model goes further is unknown
+        return True
+    low, high = limits
+    return (i == 0 and computed - low > EDGE_STEP_PCT) or \
+        (i == n - 1 and high - computed > EDGE_STEP_PCT)
+
+
 def saddle_extreme(t, **args):
-    """Saddle height of the largest (or smallest) mean |M|; NaN if a height is missing."""
+    """Saddle height of the largest (or smallest) mean |M|; NaN if a height is missing.
+
+    An extremum at the lowest or highest listed height, where the linkage closes beyond
+    it, is located again over the listed heights and the saddle scan (same crank speed
+    and acceleration); ``at_grid_edge`` is 1 where it still lies at an edge the linkage
+    closes beyond (or the scan holds no heights for the condition), so it is not found.
+    """
     out = Collector()
+    pick = np.argmax if args["feature"] == "max" else np.argmin
+    limits = reach_limits(t)
     for acc in as_list(args["accel_m_s2"]):
         cond, pct, y = _vs_saddle(t, args, args["joint"], acc)
         if np.isnan(y).any():
             out.skip(label(args["joint"], cond), "saddle heights " + ", ".join(
                 f"{p:g}" for p in pct[np.isnan(y)]) + " % unreachable")
             continue
-        i = np.argmax(y) if args["feature"] == "max" else np.argmin(y)
-        out.add(label(args["joint"], cond), saddle_pct=pct[i])
+        want = [float(p) for p in as_list(args["saddle_pct"])]
+        pct, comp, y = _heights(t, t.averages, cond, args["joint"], want)
+        i = int(pick(y))
+        edge = _edge(i, len(y), comp[i], limits)
+        if edge and t.saddle_scan is not None:
+            sp, sc, sy = _heights(t, t.saddle_scan, cond, args["joint"])
+            new = ~np.isin(sp, pct)
+            pct, comp, y = (np.concatenate([a, b[new]]) for a, b in
+                            ((pct, sp), (comp, sc), (y, sy)))
+            order = np.argsort(pct)
+            pct, comp, y = pct[order], comp[order], y[order]
+            i = int(pick(y))
+            edge = _edge(i, len(y), comp[i], limits)
+        out.add(label(args["joint"], cond), saddle_pct=pct[i], at_grid_edge=float(edge))
     return out.result()
 
 

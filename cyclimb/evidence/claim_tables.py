@@ -132,3 +132,25 @@ def rows_at(t, df, cond):
         hit = t.row_memo[key] = (df, rows, frozenset(pairs))
     t.substituted.update(hit[2])
     return hit[1]
+
+
+def options_of(t) -> dict:
+    """The model options of the sweep tables, ``{name: value}``."""
+    return dict(kv.split("=") for kv in t.profiles["options"].iloc[0].split(";"))
+
+
+def reach_limits(t) -> tuple[float, float] | None:
+    """(lowest, highest) saddle height [%] the linkage closes at under the options of the
+    sweep tables (``results/sweeps/reach.csv``), or None without a reach table."""
+    if t.reach is None or t.profiles is None or t.profiles.empty:
+        return None
+    opts = options_of(t)
+    r = t.reach[t.reach["model"] == t.model]
+    for key in ("saddle_definition", "foot_reference", "knee_branch", "quadratic_constant"):
+        if key in r and opts.get(key, "as_printed") != "as_printed":
+            col = r[key].fillna("").astype(str)
+            if (col == opts[key]).any():  # printed rows leave unused options empty
+                r = r[col == opts[key]]
+    if r.empty:
+        return None
+    return float(r["low_pct"].iloc[0]), float(r["high_pct"].iloc[0])

@@ -36,7 +36,13 @@ import pandas as pd
 from cyclimb.evidence.claims_checks import CHECKS, SPECIAL_CHECKS, CheckValue, Tables  # noqa: F401
 from cyclimb.evidence.curve_features import circular_distance
 
-VERDICTS = ("reproduces", "partly", "does not", "cannot be tested here")
+VERDICTS = ("reproduces", "partly", "does not", "at the grid edge", "not diagnostic",
+            "cannot be tested here")
+#: Verdicts counted apart from the others: the claim is not a test of the model here.
+APART = ("not diagnostic", "cannot be tested here")
+#: Name a check returns, per condition, 1 where an extremum lies at the edge of the heights
+#: computed and the linkage closes beyond it (``data/claims_README.md``).
+EDGE = "at_grid_edge"
 
 
 # ------------------------------------------------------------------------- criteria
@@ -122,25 +128,44 @@ def load_claims(path) -> pd.DataFrame:
     return pd.read_csv(path, dtype=str, keep_default_na=False)
 
 
+def outcomes(crit: Criterion, cv: CheckValue) -> tuple[dict[str, np.ndarray], np.ndarray]:
+    """Per primary clause, 1 / 0 / NaN per condition, and the conditions at the grid edge.
+
+    A condition whose check value ``at_grid_edge`` is 1 is not judged: its outcomes are NaN.
+    """
+    missing = [c.name for c in crit.primary + crit.partly if cv.labels and c.name not in cv.values]
+    if missing:
+        raise KeyError(f"the check computes no {missing}; it computes {sorted(cv.values)}")
+    edge = np.asarray(cv.values.get(EDGE, np.zeros(len(cv.labels))), float) == 1
+    res = {str(c): np.where(edge, np.nan, c.holds(cv.values.get(c.name, [])))
+           for c in crit.primary}
+    return res, edge
+
+
 def verdict(crit: Criterion, cv: CheckValue) -> tuple[str, str]:
     """Verdict and reason from the clause x condition outcomes.
 
     All testable outcomes hold -> reproduces; none hold -> does not (or partly if the
     ``partly`` clauses all hold); a mix -> partly; nothing testable -> cannot be tested.
+    Conditions whose extremum lies at the grid edge are not judged; if no judged
+    condition fails and some lie at the edge, the verdict is "at the grid edge".
     """
     if crit.special:
         return "cannot be tested here", crit.special
-    missing = [c.name for c in crit.primary + crit.partly if cv.labels and c.name not in cv.values]
-    if missing:
-        raise KeyError(f"the check computes no {missing}; it computes {sorted(cv.values)}")
-    res = {str(c): c.holds(cv.values.get(c.name, [])) for c in crit.primary}
+    res, edge = outcomes(crit, cv)
     flat = np.concatenate(list(res.values())) if res else np.array([])
     n_true, n_false = int(np.sum(flat == 1)), int(np.sum(flat == 0))
+    at_edge = ("extremum at the grid edge (the linkage closes beyond the heights computed) at "
+               f"{_which(cv.labels, edge)}"
+               if edge.any() else "")
+    if at_edge and n_false == 0:
+        held = f"{n_true} clause-conditions hold where the extremum is found; " if n_true else ""
+        return "at the grid edge", held + at_edge
     if n_true + n_false == 0:
         return "cannot be tested here", "; ".join(cv.untested) or "no testable condition"
     fails = [f"{name} fails at {_which(cv.labels, r == 0)}" for name, r in res.items()
-             if np.any(r == 0)]
-    n_nan = int(np.sum(np.isnan(flat)))
+             if np.any(r == 0)] + ([at_edge] if at_edge else [])
+    n_nan = int(np.sum(np.isnan(flat))) - int(edge.sum()) * len(res)
     if n_false == 0 and n_nan:
         return "partly", f"{n_true} clause-conditions hold, {n_nan} cannot be computed"
     if n_false == 0:
@@ -151,6 +176,23 @@ def verdict(crit: Criterion, cv: CheckValue) -> tuple[str, str]:
             return "partly", "; ".join(fails) + f"; but {' and '.join(map(str, crit.partly))}"
         return "does not", "; ".join(fails)
     return "partly", f"{n_true} of {n_true + n_false} clause-conditions hold; " + "; ".join(fails)
+
+
+def ledger_verdict(mark: str, check_verdict: str, why: str) -> tuple[str, str]:
+    """The verdict of record from the ledger's ``diagnostic`` mark and the check's verdict.
+
+    ``not diagnostic: reason`` -> "not diagnostic"; ``needs: data`` -> "cannot be tested
+    here"; an empty mark leaves the check's verdict.
+    """
+    mark = str(mark or "").strip()
+    if mark.startswith("not diagnostic:"):
+        return "not diagnostic", mark.partition(":")[2].strip() + f" (the check: {check_verdict})"
+    if mark.startswith("needs:"):
+        return "cannot be tested here", mark + f" (the check: {check_verdict})"
+    if mark:
+        raise ValueError(f"diagnostic mark {mark!r}: expected '', 'not diagnostic: ...' or "
+                         "'needs: ...'")
+    return check_verdict, why
 
 
 def _which(labels, mask):
@@ -206,9 +248,12 @@ def evaluate(claims: pd.DataFrame, tables_by_model_and_reading: dict,
     -------
     DataFrame
         Columns ``claim_id, section, check, model, reading, options, figure_saddle_pct,
-        default_reading, value, thesis_value, criterion, verdict, why, coverage,
-        substitution``. ``default_reading`` is True on the one row per claim and model that
-        uses the model's default options and the first value of every reading;
+        default_reading, value, thesis_value, criterion, verdict, why, check_verdict,
+        n_failing, coverage, substitution``. ``check_verdict`` is the criterion's own
+        verdict, before the ledger's ``diagnostic`` mark (:func:`ledger_verdict`);
+        ``n_failing`` counts the clause-conditions that fail. ``default_reading`` is True
+        on the one row per claim and model that uses the model's default options and the
+        first value of every reading;
         ``substitution`` names the thesis saddle heights the check read at the nearest
         reachable height instead.
     """
@@ -229,7 +274,10 @@ def evaluate(claims: pd.DataFrame, tables_by_model_and_reading: dict,
                     cv = CheckValue(())
                 else:
                     cv = CHECKS[c["check"]](tables, **{**args, **var})
-                v, why = verdict(crit, cv)
+                check_verdict, why = verdict(crit, cv)
+                v, why = ledger_verdict(c.get("diagnostic", ""), check_verdict, why)
+                fails = 0 if crit.special else int(sum(
+                    np.sum(r == 0) for r in outcomes(crit, cv)[0].values()))
                 rows.append({
                     "claim_id": c["id"], "section": c["section"], "check": c["check"],
                     "model": model, "reading": reading, "options": label,
@@ -237,6 +285,7 @@ def evaluate(claims: pd.DataFrame, tables_by_model_and_reading: dict,
                     "default_reading": label == DEFAULTS_LABEL and i == 0,
                     "value": format_values(cv), "thesis_value": c["thesis_value"],
                     "criterion": c["criterion"], "verdict": v, "why": why,
+                    "check_verdict": check_verdict, "n_failing": fails,
                     "coverage": _coverage(crit, cv),
                     "substitution": substitution_text(tables.substituted)})
     return pd.DataFrame(rows)
@@ -332,3 +381,45 @@ def reading_sensitivity(results: pd.DataFrame) -> pd.DataFrame:
                      "verdicts": "; ".join(f"{k}: {v}" for k, v in by.items()),
                      "n_readings": len(by), "changes": len(tested) > 1})
     return pd.DataFrame(rows)
+
+
+def diagnostic_table(results: pd.DataFrame, claims: pd.DataFrame) -> pd.DataFrame:
+    """Per claim: can its check come out false over every model and reading evaluated?
+
+    Columns ``claim_id, check, diagnostic`` (the ledger's mark), ``n_evaluations``
+    (model x reading rows), ``n_tested`` (rows the check could test), ``n_failing`` (rows
+    with a failing clause-condition), ``n_values`` (distinct values the check returned)
+    and ``finding`` in words.
+    """
+    marks = dict(zip(claims["id"], claims.get("diagnostic", pd.Series([""] * len(claims))),
+                     strict=True))
+    rows = []
+    for cid, g in results.groupby("claim_id", sort=False):
+        mark = str(marks.get(cid, "") or "")
+        tested = g["check_verdict"] != "cannot be tested here"
+        failing = int((g["n_failing"].astype(int) > 0).sum())
+        n_values = g.loc[tested, "value"].fillna("").nunique()
+        if g["check"].iloc[0] in SPECIAL_CHECKS:
+            finding = "no check: " + g["criterion"].iloc[0]
+        elif mark.startswith("not diagnostic:"):
+            finding = ("contradicted: the check fails under some evaluation" if failing else
+                       "not diagnostic: never fails on the grid; " + mark.partition(":")[2].strip())
+        elif not tested.any():
+            finding = "never testable on the grid"
+        elif failing:
+            finding = f"can fail: fails under {failing} of {int(tested.sum())} evaluations"
+        else:
+            finding = ("holds on the whole grid (no reason that it must: stays diagnostic)"
+                       + ("; needs data: " + mark if mark else ""))
+        rows.append({"claim_id": cid, "check": g["check"].iloc[0], "diagnostic": mark,
+                     "n_evaluations": len(g), "n_tested": int(tested.sum()),
+                     "n_failing": failing, "n_values": int(n_values), "finding": finding})
+    return pd.DataFrame(rows)
+
+
+def check_marks(table: pd.DataFrame) -> None:
+    """Raise if a claim the ledger marks not diagnostic fails under some evaluation."""
+    bad = table.loc[table["finding"].str.startswith("contradicted"), "claim_id"].tolist()
+    if bad:
+        raise ValueError(f"claims marked not diagnostic in data/claims.csv fail on the grid: "
+                         f"{bad}; the mark is wrong")

@@ -36,6 +36,8 @@ from cyclimb.evidence.claim_tables import (  # noqa: F401  (re-exported for clai
     CheckValue,
     Collector,
     Tables,
+    options_of,
+    reach_limits,
 )
 from cyclimb.evidence.profile_checks import (
     accel_shape_similarity,
@@ -59,15 +61,8 @@ from cyclimb.evidence.profile_checks import (
 def reach_lower_bound(t, **args):
     """Lowest reachable saddle height under the options of the sweep tables [%]."""
     out = Collector()
-    opts = dict(kv.split("=") for kv in t.profiles["options"].iloc[0].split(";"))
-    r = t.reach[t.reach["model"] == t.model]
-    for key in ("saddle_definition", "foot_reference", "knee_branch", "quadratic_constant"):
-        if key in r and opts.get(key, "as_printed") != "as_printed":
-            col = r[key].fillna("").astype(str)
-            if (col == opts[key]).any():  # printed rows leave unused options empty
-                r = r[col == opts[key]]
-    out.add(f"{t.model}, {opts['saddle_definition']}", min_reachable_pct=float(
-        r["low_pct"].iloc[0]))
+    out.add(f"{t.model}, {options_of(t)['saddle_definition']}",
+            min_reachable_pct=reach_limits(t)[0])
     return out.result()
 
 
@@ -93,7 +88,7 @@ def subject_ordering(t, **args):
 def segment_order(t, **args):
     """1 if the thigh is the heaviest segment, 1 if its centroidal inertia is largest, under
     the anthropometric table of the sweep (``results/sweeps/segments.csv``)."""
-    opts = dict(kv.split("=") for kv in t.profiles["options"].iloc[0].split(";"))
+    opts = options_of(t)
     out = Collector()
     if t.segments is None:
         out.skip(opts["anthropometry"], "segments table not given")

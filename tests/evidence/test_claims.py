@@ -133,15 +133,48 @@ def test_verdict_rule():
     assert verdict(crit, cv([0.5, np.nan]))[0] == "partly"  # half cannot be computed
     assert verdict(crit, CheckValue((), untested=("100 % (unreachable)",))) == (
         "cannot be tested here", "100 % (unreachable)")
+    # conditions whose extremum lies at the grid edge are not judged
+    edge = lambda v, e: CheckValue(tuple(map(str, v)), {"v": np.array(v, float),  # noqa: E731
+                                                        "at_grid_edge": np.array(e, float)})
+    assert verdict(crit, edge([0.5, 0.5], [1, 1]))[0] == "at the grid edge"
+    assert verdict(crit, edge([0.5, 0.5], [0, 1]))[0] == "at the grid edge"  # never reproduces
+    assert verdict(crit, edge([9.0, 0.5], [0, 1]))[0] == "does not"  # a found one fails
+    assert verdict(crit, edge([9.0, 0.5], [1, 0]))[0] == "at the grid edge"  # 9.0 is unjudged
     with pytest.raises(KeyError, match="computes no"):
         verdict(parse_criterion("w > 0"), cv([1.0]))
+
+
+def test_ledger_marks_decide_the_verdict_of_record():
+    assert claims.ledger_verdict("", "partly", "why") == ("partly", "why")
+    v, why = claims.ledger_verdict("not diagnostic: no model input", "reproduces", "all hold")
+    assert v == "not diagnostic" and why.startswith("no model input")
+    assert claims.ledger_verdict("needs: curves", "reproduces", "")[0] == "cannot be tested here"
+    with pytest.raises(ValueError, match="diagnostic mark"):
+        claims.ledger_verdict("maybe", "reproduces", "")
+
+
+def test_a_mark_the_grid_contradicts_stops_the_ledger():
+    ledger = pd.DataFrame({"id": ["X1", "X2"], "diagnostic": ["not diagnostic: reason", ""]})
+    res = pd.DataFrame({"claim_id": ["X1", "X1", "X2"], "check": ["accel_trend"] * 3,
+                        "check_verdict": ["reproduces", "does not", "does not"],
+                        "n_failing": [0, 3, 2], "value": ["a", "b", "c"], "criterion": ["x"] * 3})
+    table = claims.diagnostic_table(res, ledger).set_index("claim_id")
+    assert table.loc["X1", "finding"].startswith("contradicted")
+    assert table.loc["X2", "finding"] == "can fail: fails under 1 of 1 evaluations"
+    with pytest.raises(ValueError, match="X1"):
+        claims.check_marks(table.reset_index())
 
 
 # ------------------------------------------------------------------- the ledger
 def test_ledger_columns_ids_and_checks():
     assert list(LEDGER.columns) == ["id", "section", "claim", "quantity", "check", "arguments",
-                                    "criterion", "thesis_value", "unstated_parameters"]
+                                    "criterion", "thesis_value", "unstated_parameters",
+                                    "diagnostic"]
     assert LEDGER["id"].is_unique
+    marks = LEDGER["diagnostic"]
+    assert marks.map(lambda m: m == "" or m.startswith(("not diagnostic: ", "needs: "))).all()
+    # a mark applies to a claim a check computes; untestable claims say so in the criterion
+    assert not (LEDGER.loc[marks != "", "check"].isin(claims.SPECIAL_CHECKS)).any()
     unknown = set(LEDGER["check"]) - set(CHECKS)
     assert not unknown, f"checks not in cyclimb.evidence.claims_checks: {unknown}"
 

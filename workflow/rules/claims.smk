@@ -61,6 +61,7 @@ rule claims:
         results="results/claims/claims_results.csv",
         summary="results/claims/summary.csv",
         sensitivity="results/claims/reading_sensitivity.csv",
+        diagnostic="results/claims/diagnostic.csv",
     log:
         "logs/claims.log",
     conda:
