@@ -46,8 +46,7 @@ def claims_page(ctx: Context, registered: set[str], pages: set[str]) -> dict:
         "given a test, written down before anything was computed, and held to each model. ",
         *[s for m in models for s in (
             f"Under the {m} model (default reading {saddle[m]:g} % saddle height): "
-            + "; ".join(f"{counts.loc[i, m]} {counts.loc[i, 'verdict']}"
-                        for i in counts.index) + ". ")],
+            + vd.count_sentence(counts, m) + ". ")],
         "The verdict words are defined on the ", ref("sec-glossary", "first page"), ". "
         "Each row links to the figure or page that decides it; the full results, one row "
         "per claim, model and reading, are in the linked CSV.")]

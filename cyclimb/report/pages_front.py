@@ -251,11 +251,13 @@ def summary_page(ctx: Context) -> dict:
         blocks.append(para(
             "Claims per verdict under each model's default reading ("
             + ", ".join(f"{m}: {saddle[m]:g} % saddle height" for m in models)
-            + ", where the thesis states none). ", ref("claims", "Every claim, by section.")))
+            + ", where the thesis states none). Claims that are not diagnostic or cannot "
+            "be tested here are counted apart: they are no test of the model. ",
+            ref("claims", "Every claim, by section.")))
         counts = vd.counts(claims, models).rename(columns=str.capitalize)
         blocks.append(table(ctx, counts, "Claims per verdict", label="tab-claim-counts",
                             source="results/claims/claims_results.csv",
-                            widths=[2, *[1] * len(models)]))
+                            widths=[2, *[1] * len(models), 1]))
     names = config_source_names(ctx.config_files)
     blocks.append(para(
         ("Built with " + ", then ".join(names) + ". " if names else

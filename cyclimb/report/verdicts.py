@@ -20,7 +20,10 @@ import pandas as pd
 from .blocks import Context
 from .refs import named_figures
 
-VERDICTS = ("reproduces", "partly", "does not", "cannot be tested here")
+VERDICTS = ("reproduces", "partly", "does not", "at the grid edge", "not diagnostic",
+            "cannot be tested here")
+#: Verdicts counted apart: the claim is no test of the model here.
+APART = ("not diagnostic", "cannot be tested here")
 #: Verdict words, defined once (the glossary of the first page).
 GLOSSARY = {
     "reproduces": "every clause of the claim's criterion (written before anything was "
@@ -28,6 +31,14 @@ GLOSSARY = {
     "partly": "some conditions pass and some fail; or every value that could be computed "
               "passes but some could not be; or only the weaker 'partly' clause holds.",
     "does not": "no condition passes: the model contradicts the claim.",
+    "at the grid edge": "the claim is about where a curve is lowest or highest, and the "
+                        "extremum lies at the edge of the heights computed while the "
+                        "linkage closes beyond it: the extremum is not found, so the claim "
+                        "is not judged there.",
+    "not diagnostic": "the claim's check cannot come out false for any model input: it "
+                      "reads no model output (the subjects' ratings, the anthropometric "
+                      "table) or tests a property the equations guarantee. The ledger "
+                      "gives the reason; such claims are counted apart.",
     "cannot be tested here": "nothing could be computed: the model cannot reach the "
                              "condition (e.g. a saddle height its linkage cannot close at), "
                              "the claim needs data this compendium does not hold, or it is "
@@ -124,13 +135,25 @@ def claim_table(ctx: Context) -> tuple[pd.DataFrame, list[str]] | None:
 
 
 def counts(claims: pd.DataFrame, models) -> pd.DataFrame:
-    """Claims per verdict (rows, in `VERDICTS` order) and model (columns)."""
+    """Claims per verdict (rows, in `VERDICTS` order) and model (columns); the last
+    column, ``counted``, says which verdicts are counted apart (`APART`)."""
     rows = []
     for v in (*VERDICTS, "not tested"):
         n = {m: int((claims[f"{m}_verdict"] == v).sum()) for m in models}
         if v != "not tested" or any(n.values()):
-            rows.append({"verdict": v, **n})
-    return pd.DataFrame(rows, columns=["verdict", *models])
+            rows.append({"verdict": v, **n,
+                         "counted": "apart" if v in (*APART, "not tested") else "as a test"})
+    return pd.DataFrame(rows, columns=["verdict", *models, "counted"])
+
+
+def count_sentence(counts: pd.DataFrame, model: str) -> str:
+    """``"16 reproduces; ...; 3 at the grid edge; counted apart: 4 not diagnostic, 12
+    cannot be tested here"`` for one model's column of :func:`counts`."""
+    def part(sel):
+        return [f"{r[model]} {r['verdict']}" for _, r in counts[sel].iterrows()]
+    apart = counts["counted"] == "apart"
+    tested, other = part(~apart), part(apart)
+    return "; ".join(tested) + ("; counted apart: " + ", ".join(other) if other else "")
 
 
 def figure_label(fid: str) -> str:
