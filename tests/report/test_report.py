@@ -303,6 +303,8 @@ def test_claims_page_has_every_claim_once_per_row(built):
     assert len(expect["claims"]["ids"]) == 96  # the ledger of data/claims.csv
     # the reading that changes a verdict is named beside the default one
     assert "(other readings: 100 %: cannot be tested here; 72 %: partly)" in text
+    # the verdicts that are no test of the model are counted apart
+    assert "counted apart: 0 not diagnostic, 0 cannot be tested here" in text
 
 
 def _tables(path: Path) -> list[int]:
