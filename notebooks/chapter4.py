@@ -33,6 +33,10 @@ compare_models = "printed,consistent"  # models whose figures share axis limits
 formats = "png"  # figure files to write: png, or png,pdf for vector copies too
 
 # %%
+from cyclimb.app.notebook_params import check_parameters
+
+check_parameters("chapter4", globals())  # a bad value stops here, named in one line
+
 import matplotlib.pyplot as plt
 from IPython.display import Markdown
 

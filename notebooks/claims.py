@@ -34,6 +34,10 @@ responses_sha256: str = "../data/subject_responses.sha256"  # checked before any
 figure_saddle_pct: str = "100,72,75,80"  # readings of the unstated saddle height [%], default first
 
 # %%
+from cyclimb.app.notebook_params import check_parameters
+
+check_parameters("claims", globals())  # a bad value stops here, named in one line
+
 from pathlib import Path
 
 from cyclimb import io

@@ -37,6 +37,10 @@ interactive: bool = True  # show widgets when a frontend is there; the pipeline 
 fig_dir: str = "../figures/explore"  # where the non-interactive run writes explorer.png
 
 # %%
+from cyclimb.app.notebook_params import check_parameters
+
+check_parameters("explore", globals())  # a bad value stops here, named in one line
+
 from pathlib import Path
 
 import matplotlib.pyplot as plt

@@ -28,6 +28,10 @@ formats: str = "png"  # figure files to write: png, or png,pdf for vector copies
 model_averages_csv: str = ""  # model mean abs moment per saddle height; empty skips agreement
 
 # %%
+from cyclimb.app.notebook_params import check_parameters
+
+check_parameters("subjects", globals())  # a bad value stops here, named in one line
+
 from pathlib import Path
 
 import matplotlib.pyplot as plt

@@ -33,6 +33,10 @@ inputs: str = "uncertainty_inputs.csv"  # the input table in data/ (config uncer
 excluded_csv: str = "../results/uncertainty/excluded.csv"  # what the sampling rule left out
 
 # %%
+from cyclimb.app.notebook_params import check_parameters
+
+check_parameters("uncertainty", globals())  # a bad value stops here, named in one line
+
 from pathlib import Path
 
 import matplotlib.pyplot as plt

@@ -50,6 +50,10 @@ bands_csv = "../results/validation/consistent/optimum_cadence_bands.csv"
 only = ""  # comma-separated figure ids to draw (a reduced run); "" all, "none" none
 
 # %%
+from cyclimb.app.notebook_params import check_parameters
+
+check_parameters("validation", globals())  # a bad value stops here, named in one line
+
 from pathlib import Path
 
 import matplotlib.pyplot as plt

@@ -97,6 +97,45 @@ def write_source(py_path, ipynb_path) -> None:
         nbformat.write(nb, str(tmp))
 
 
+def failure_line(err) -> str:
+    """One line for a notebook that failed: ``error: <notebook> (cell In [n]): <cause>``.
+
+    ``err`` is papermill's ``PapermillExecutionError``; a bad parameter
+    (:class:`cyclimb.app.notebook_params.NotebookParameterError`) gives its own message.
+    """
+    cause = " ".join(str(err.evalue).split()) or err.ename
+    if err.ename != "NotebookParameterError":
+        cause = f"{err.ename}: {cause}"
+    return f"error: cell {err.exec_count}: {cause}"
+
+
+def run_papermill(args) -> int:
+    """papermill's command line (``args`` as for ``papermill``); a notebook that fails ends
+    with its cause as the last line on stderr (:func:`failure_line`), exit status 1."""
+    import click
+    from papermill.cli import papermill
+    from papermill.exceptions import PapermillExecutionError
+
+    try:
+        papermill.main(args=list(args), prog_name="papermill", standalone_mode=False)
+    except PapermillExecutionError as err:
+        source = next((a for a in args if not a.startswith("-")), "notebook")
+        if err.ename != "NotebookParameterError":  # the log keeps the notebook's traceback
+            print(str(err), file=sys.stderr)
+        print(failure_line(err).replace("error: ", f"error: {source} ", 1), file=sys.stderr)
+        return 1
+    except click.ClickException as err:  # a bad papermill option
+        print(f"error: papermill: {' '.join(err.format_message().split())}", file=sys.stderr)
+        return 2
+    except SystemExit as exc:
+        return exc.code if isinstance(exc.code, int) else 1
+    except Exception as err:  # noqa: BLE001 (papermill's other failures: missing file, ...)
+        print(f"error: papermill: {type(err).__name__}: {' '.join(str(err).split())}",
+              file=sys.stderr)
+        return 1
+    return 0
+
+
 def main(argv=None) -> int:
     """``python -m cyclimb.app.notebook_engine source NOTEBOOK.py OUT.ipynb`` or
     ``... run PAPERMILL_ARGS`` (papermill's command line)."""
@@ -104,9 +143,7 @@ def main(argv=None) -> int:
 
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv[:1] == ["run"]:
-        from papermill.cli import papermill
-
-        papermill.main(args=argv[1:], prog_name="papermill")  # exits with papermill's status
+        return run_papermill(argv[1:])
     parser = argparse.ArgumentParser(prog="python -m cyclimb.app.notebook_engine")
     sub = parser.add_subparsers(dest="command", required=True)
     s = sub.add_parser("source", help="jupytext source -> .ipynb with numbered cell ids")

@@ -10,7 +10,7 @@ wildcard_constraints:
 rule notebook_source:
     input:
         py="notebooks/{name}.py",
-        code="cyclimb/app/notebook_engine.py",
+        code=["cyclimb/app/notebook_engine.py", "cyclimb/app/notebook_params.py"],
     output:
         "results/notebooks/src/{name}.ipynb",
     log:
