@@ -1,0 +1,99 @@
+"""Notebook parameters: every notebook checks its parameters first, one line naming each."""
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from cyclimb.app.notebook_params import NotebookParameterError, check_parameters
+
+ROOT = Path(__file__).resolve().parents[2]
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.py"))
+
+
+@pytest.fixture
+def sweeps(tmp_path):
+    d = tmp_path / "sweeps" / "consistent"
+    d.mkdir(parents=True)
+    (d / "averages.csv").write_text("model,saddle_pct\nconsistent,72\nconsistent,100\n")
+    return tmp_path / "sweeps"
+
+
+def chapter4(sweeps, **changes):
+    return {"family": "profiles", "model": "consistent", "sweeps_dir": str(sweeps),
+            "saddle_pct": 100.0, "accel_m_s2": 0.0, "friction_coeff": 0.0,
+            "compare_models": "printed,consistent", "formats": "png", "only": "", **changes}
+
+
+def test_good_parameters_pass(sweeps):
+    check_parameters("chapter4", chapter4(sweeps))
+
+
+@pytest.mark.parametrize("name,value,words", [
+    ("family", "nonsense", "choose one of profiles, acceleration, cadence, saddle, friction"),
+    ("model", "nonsense", "choose one of printed, consistent"),
+    ("saddle_pct", -5, "a number in (0, 200] %"),
+    ("saddle_pct", "abc", "a number in (0, 200] %"),
+    ("saddle_pct", 80.0, "not a saddle height of"),
+    ("accel_m_s2", float("nan"), "a number in [-10, 10] m/s^2"),
+    ("friction_coeff", 2, "a number in [0, 1]"),
+    ("formats", "png,jpg", "('jpg' is not one)"),
+    ("compare_models", "printed,guessed", "('guessed' is not one)"),
+    ("sweeps_dir", "no/such/folder", "no such folder"),
+])
+def test_bad_parameter_is_one_line_naming_it(sweeps, name, value, words):
+    with pytest.raises(NotebookParameterError) as info:
+        check_parameters("chapter4", chapter4(sweeps, **{name: value}))
+    text = str(info.value)
+    assert text.startswith(f"parameter {name}={value!r}: ") and words in text
+    assert "\n" not in text
+    assert info.value._render_traceback_() == [f"error: {text}"]  # IPython: no traceback
+
+
+def test_missing_saddle_height_lists_the_heights_and_how_to_add_one(sweeps):
+    with pytest.raises(NotebookParameterError, match=re.escape("(72, 100 %); to add a height, "
+                                                               "list it under sweep.saddle_pct")):
+        check_parameters("chapter4", chapter4(sweeps, saddle_pct=80))
+
+
+def test_uncertainty_takes_a_list_of_heights():
+    check_parameters("uncertainty", {"saddle_pct": "72,75,100", "models": "consistent"})
+    with pytest.raises(NotebookParameterError, match="comma-separated list of numbers"):
+        check_parameters("uncertainty", {"saddle_pct": "72,-1"})
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_each_notebook_checks_its_parameters_first(path):
+    """The cell after the parameters cell starts with the check (before any import)."""
+    import jupytext
+
+    cells = jupytext.read(path, fmt="py:percent").cells
+    i = next(i for i, c in enumerate(cells) if "parameters" in c.metadata.get("tags", []))
+    code = cells[i + 1].source.splitlines()
+    assert code[:3] == ["from cyclimb.app.notebook_params import check_parameters", "",
+                        f'check_parameters("{path.stem}", globals())  # a bad value stops '
+                        f"here, named in one line"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("argv,words", [
+    (["-p", "family", "nonsense"], "parameter family='nonsense': choose one of profiles"),
+    (["-p", "model", "nonsense"], "parameter model='nonsense': choose one of printed"),
+    (["-p", "saddle_pct", "-5"], "parameter saddle_pct=-5: a number in (0, 200] %"),
+])
+def test_papermill_with_a_bad_parameter_ends_with_one_line(tmp_path, argv, words):
+    nb = tmp_path / "chapter4.ipynb"
+    subprocess.run([sys.executable, "-m", "cyclimb.app.notebook_engine", "source",
+                    str(ROOT / "notebooks" / "chapter4.py"), str(nb)], check=True, cwd=ROOT)
+    proc = subprocess.run(
+        [sys.executable, "-m", "cyclimb.app.notebook_engine", "run", str(nb),
+         str(tmp_path / "out.ipynb"), "-k", "cyclimb", "--engine", "cyclimb", "--cwd",
+         str(ROOT / "notebooks"), "--log-level", "WARNING", *argv],
+        capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert proc.returncode == 1
+    lines = [ln for ln in proc.stderr.splitlines() if "Executing:" not in ln and ln.strip()]
+    assert len(lines) == 1 and lines[0].startswith(f"error: {nb} cell "), proc.stderr
+    assert words in lines[0]
+    assert "Traceback" not in proc.stderr
