@@ -1,30 +1,53 @@
 # ---
 # jupyter:
 #   jupytext:
+#     cell_metadata_filter: tags,-all
 #     formats: py:percent
+#     notebook_metadata_filter: kernelspec,jupytext,-jupytext.text_representation.jupytext_version,-jupytext.text_representation.format_version
 #     text_representation:
 #       extension: .py
 #       format_name: percent
 #   kernelspec:
-#     display_name: Python 3
+#     display_name: Python (cyclimb)
 #     language: python
-#     name: python3
+#     name: cyclimb
 # ---
 
 # %% [markdown]
 # # The figures of thesis chapter 4, one family at a time
 #
-# One notebook draws each family of chapter-4 figures from the pipeline's sweep tables:
-# `profiles` (moments over the crank cycle, sections 4.1-4.3, 4.5), `acceleration`
-# (averages against acceleration), `cadence` (Fig 4.36), `saddle` (sections 4.6-4.8) and
-# `friction` (section 4.9). Change `family`, `model` or the conditions below and rerun.
+# **What it computes.** The thesis models the leg on a bicycle as four rigid bars joined by
+# pins (crank, foot, shank and thigh) and computes the *joint moments*: the turning effect,
+# in newton metres (N m), that the muscles must produce about the ankle, knee and hip to
+# drive the pedal round. This notebook draws one family of the chapter-4 figures from the
+# tables the pipeline computed (`results/sweeps/`): `profiles` (moments over one crank
+# revolution, sections 4.1-4.3 and 4.5), `acceleration` (averages against the bicycle's
+# acceleration), `cadence` (averages against crank speed, Fig 4.36), `saddle` (against
+# saddle height, sections 4.6-4.8) or `friction` (section 4.9).
+#
+# **What to change.** In the parameters cell below set `family`, `model` (`"printed"`: the
+# thesis's equations as printed; `"consistent"`: the same model re-derived so that it obeys
+# its own mechanics) or a condition (`saddle_pct`, `accel_m_s2`, `friction_coeff`; the
+# values the pipeline computed are listed under `sweep:` in `config/config.yaml`), then *Run
+# > Run All Cells*. Run from JupyterLab, everything it writes goes to `scratch/` at the top
+# of the project (git ignores it, the pipeline never reads it); only the pipeline
+# (`snakemake`), which passes its own output paths, writes `figures/` and `results/`.
+#
+# **Words used below.** *Saddle height* is a percentage of the leg's length, foot + shank +
+# thigh (eq. 3.117). At some heights the thesis uses, the model's leg cannot reach the pedal
+# all the way round (at 100 % the straight leg is too short near the bottom of the stroke);
+# such a figure is drawn at the nearest height the leg does reach, 99.4 %, and its status
+# says *substituted* with both heights. Ids such as `E-REACH` or `E-3.26` name errata:
+# mistakes in the printed thesis, each listed with what the two models do about it in
+# `data/errata.csv` (`E-REACH`: the printed text sets the saddle anywhere from 72 to 100 %,
+# but the model's leg cannot reach 100 %).
 
 # %% tags=["parameters"]
 family = "profiles"  # profiles, acceleration, cadence, saddle or friction
 model = "consistent"  # "printed" or "consistent"
 sweeps_dir = "../results/sweeps"  # tables written by the pipeline's sweep rule
-fig_dir = "../figures/consistent"  # where the figures are saved
-status_csv = "../results/figstatus/consistent/profiles.csv"  # figure status for the index
+fig_dir = "../scratch/figures/consistent"  # where the figures are saved
+status_csv = "../scratch/figstatus/consistent/profiles.csv"  # figure status for the index
 saddle_pct = 100.0  # saddle height where the thesis states none [%]: Figs 4.69-4.71 say 100
 accel_m_s2 = 0.0  # bicycle acceleration where the thesis states none [m/s^2]
 friction_coeff = 0.0  # not given in the thesis

@@ -1,31 +1,47 @@
 # ---
 # jupyter:
 #   jupytext:
+#     cell_metadata_filter: tags,-all
 #     formats: py:percent
+#     notebook_metadata_filter: kernelspec,jupytext,-jupytext.text_representation.jupytext_version,-jupytext.text_representation.format_version
 #     text_representation:
 #       extension: .py
 #       format_name: percent
 #   kernelspec:
-#     display_name: Python 3
+#     display_name: Python (cyclimb)
 #     language: python
-#     name: python3
+#     name: cyclimb
 # ---
 
 # %% [markdown]
 # # Claims ledger: do the claims of thesis chapters 4-5 reproduce?
 #
-# Every claim of `data/claims.csv` (criteria written before computing) is checked against
-# the sweep tables of each model. The verdict of record is the one under each model's
-# default reading (`cyclimb.model.params.DEFAULT_RULE`); claims resting on the unstated
-# saddle height of the crank-speed figures take 100 % there (Figs 4.69-4.71; a model that
-# cannot close 100 % is computed at its nearest reachable height and the row says so).
-# The reading sensitivity repeats them at 72, 75 and 80 %, and under every other reading
-# of the options, one option at a time.
+# **What it computes.** Every claim of chapters 4-5 (`data/claims.csv`: the sentence, and
+# the rule that decides it, written before anything was computed) checked against the
+# pipeline's tables for each model, giving a verdict: reproduces, partly, does not, or
+# cannot be tested here. The verdict of record is the one under each model's default reading
+# (`cyclimb.model.params.DEFAULT_RULE`); claims resting on the saddle height the crank-speed
+# figures do not state take 100 % there (Figs 4.69-4.71). The reading sensitivity repeats
+# them at 72, 75 and 80 %, and under every other reading of the options, one option at a
+# time.
+#
+# **What to change.** `models`, or `figure_saddle_pct` (the first value is the verdict of
+# record). Run from JupyterLab, everything it writes goes to `scratch/` at the top of the
+# project (git ignores it, the pipeline never reads it); only the pipeline (`snakemake`),
+# which passes its own output paths, writes `results/claims/`.
+#
+# **Words used below.** A *reading* is one way of taking something the thesis leaves open
+# (how saddle height is measured, which way the foot angle is counted). *Saddle height* is a
+# percentage of foot + shank + thigh (eq. 3.117); a height the model's leg cannot reach all
+# round (100 % under the consistent model) is computed at the nearest one it reaches and the
+# row says *substituted*. Ids such as `E-REACH` name errata of the printed thesis
+# (`data/errata.csv`). A *joint moment* is the turning effect, in N m, that the muscles must
+# produce about ankle, knee or hip.
 
 # %% tags=["parameters"]
 sweeps_dir: str = "../results/sweeps"  # <model>/{profiles,averages,saddle_scan}.csv and
 # <model>/readings/; friction, reach and segments tables
-out_dir: str = "../results/claims"  # claims_results.csv, summary.csv, reading_sensitivity.csv,
+out_dir: str = "../scratch/claims"  # claims_results.csv, summary.csv, reading_sensitivity.csv,
 # diagnostic.csv
 models: str = "printed,consistent"  # comma-separated
 claims_csv: str = "../data/claims.csv"  # the ledger

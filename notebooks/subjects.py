@@ -1,29 +1,42 @@
 # ---
 # jupyter:
 #   jupytext:
+#     cell_metadata_filter: tags,-all
 #     formats: py:percent
+#     notebook_metadata_filter: kernelspec,jupytext,-jupytext.text_representation.jupytext_version,-jupytext.text_representation.format_version
 #     text_representation:
 #       extension: .py
 #       format_name: percent
 #   kernelspec:
-#     display_name: Python 3
+#     display_name: Python (cyclimb)
 #     language: python
-#     name: python3
+#     name: cyclimb
 # ---
 
 # %% [markdown]
 # # Subject responses at three saddle heights (thesis section 3.2, Tables 3.1-3.6; section 4.10)
 #
-# Ten subjects rated ankle, knee and hip at 95, 75 and 40 % of total lower-limb length
-# (section 4.10 says 90 %; see `data/errata.csv (SUBJ-*)`). The rating scale is never
-# defined, so everything below treats it as ordinal.
+# **What it computes.** Ten subjects rode at three saddle heights, 95, 75 and 40 % of the
+# leg's length (foot + shank + thigh; section 4.10 says 90 %, see the errata `SUBJ-*` in
+# `data/errata.csv`: mistakes in the printed thesis, each with an id), and rated how their
+# ankle, knee and hip felt. This notebook checks the transcription of Tables 3.1-3.6,
+# computes the statistics the thesis reports, and compares the ratings with the model's
+# average *joint moments* (the turning effect, in N m, the muscles must produce about each
+# joint). The rating scale is never defined, so everything below treats it as ordinal:
+# ranks, not distances.
+#
+# **What to change.** Nothing needs changing to run it; `model_averages_csv` empty skips the
+# comparison with the model. Run from JupyterLab, everything it writes goes to `scratch/` at
+# the top of the project (git ignores it, the pipeline never reads it); only the pipeline
+# (`snakemake`), which passes its own output paths, writes `results/stats/` and
+# `figures/subjects/`.
 
 # %% tags=["parameters"]
 responses_csv: str = "../data/subject_responses.csv"  # tidy transcription of Tables 3.1-3.6
 responses_sha256: str = "../data/subject_responses.sha256"  # its sha256, checked on loading
 summary_rows_csv: str = "../data/table_summary_rows.csv"  # the printed "mean ± SD" rows
-out_dir: str = "../results/stats"  # CSV tables are written here
-fig_dir: str = "../figures/subjects"  # fig3_01.png (and .pdf)
+out_dir: str = "../scratch/stats"  # CSV tables are written here
+fig_dir: str = "../scratch/figures/subjects"  # fig3_01.png (and .pdf)
 formats: str = "png"  # figure files to write: png, or png,pdf for vector copies too
 model_averages_csv: str = ""  # model mean abs moment per saddle height; empty skips agreement
 

@@ -1,30 +1,44 @@
 # ---
 # jupyter:
 #   jupytext:
+#     cell_metadata_filter: tags,-all
 #     formats: py:percent
+#     notebook_metadata_filter: kernelspec,jupytext,-jupytext.text_representation.jupytext_version,-jupytext.text_representation.format_version
 #     text_representation:
 #       extension: .py
 #       format_name: percent
 #   kernelspec:
-#     display_name: Python 3
+#     display_name: Python (cyclimb)
 #     language: python
-#     name: python3
+#     name: cyclimb
 # ---
 
 # %% [markdown]
 # # How robust are the thesis's optima? (sections 4.5-4.9, conclusions 5.3 iii)
 #
-# The thesis recommends 64 rpm (50 rpm for rehabilitation), 72-75 % saddle height for
-# recreation and 90-100 % for competition, and 2 m/s^2, for one rider with segment masses,
-# friction and hip offset it does not state. Here every unstated input varies over a range
-# that is either cited or chosen with a reason (`data/uncertainty_inputs.csv`, column
-# `range_kind`); only option combinations under which the linkage closes at 72 and 75 % are
-# sampled (`data/uncertainty_README.md`). The tables come from
-# `workflow/rules/uncertainty.smk`.
+# **What it computes.** The thesis recommends 64 rpm (50 rpm for rehabilitation), a saddle
+# at 72-75 % of the leg's length for recreation and 90-100 % for competition, and 2 m/s^2,
+# for one rider whose segment masses, friction and hip position it does not state. Here
+# every unstated input varies over a range that is either cited or chosen with a reason
+# (`data/uncertainty_inputs.csv`, column `range_kind`); only option combinations under which
+# the linkage closes at 72 and 75 % are sampled (`data/uncertainty_README.md`). The
+# recommendations are recomputed thousands of times (Monte Carlo samples, and Sobol indices:
+# the share of the spread each input causes); the tables come from
+# `workflow/rules/uncertainty.smk`, this notebook draws them.
+#
+# **What to change.** `models` and `saddle_pct` choose what is drawn from the tables the
+# pipeline computed. Run from JupyterLab, everything it writes goes to `scratch/` at the top
+# of the project (git ignores it, the pipeline never reads it); only the pipeline
+# (`snakemake`), which passes its own output paths, writes `figures/uncertainty/`.
+#
+# **Words used below.** A *joint moment* is the turning effect, in N m, that the muscles
+# must produce about ankle, knee or hip. *Saddle height* is a percentage of foot + shank +
+# thigh (eq. 3.117). A *verdict* is whether a thesis claim holds, decided by a rule written
+# before the numbers were computed (`data/claims.csv`).
 
 # %% tags=["parameters"]
 uq_dir: str = "../results/uncertainty"  # <model>/{claims,distributions,sobol}.csv, samples.npy
-fig_dir: str = "../figures/uncertainty"  # fig7_01 ... fig7_04 (.png, and .pdf if asked)
+fig_dir: str = "../scratch/figures/uncertainty"  # fig7_01 ... fig7_04 (.png, and .pdf if asked)
 formats: str = "png"  # figure files to write: png, or png,pdf for vector copies too
 models: str = "consistent,printed"  # comma-separated models that were run
 saddle_pct: str = "72,75,80,85,90,95,100"  # section 4.6 saddle heights [%]

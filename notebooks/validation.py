@@ -1,38 +1,54 @@
 # ---
 # jupyter:
 #   jupytext:
+#     cell_metadata_filter: tags,-all
 #     formats: py:percent
+#     notebook_metadata_filter: kernelspec,jupytext,-jupytext.text_representation.jupytext_version,-jupytext.text_representation.format_version
 #     text_representation:
 #       extension: .py
 #       format_name: percent
 #   kernelspec:
-#     display_name: Python 3
+#     display_name: Python (cyclimb)
 #     language: python
-#     name: python3
+#     name: cyclimb
 # ---
 
 # %% [markdown]
-# # Model validation (thesis section 4.10): published values, Figs 4.66-4.71, constant power
-# and measured loads
+# # Model validation (thesis section 4.10): published values, Figs 4.66-4.71, constant power and measured loads
 #
-# First the numbers published cycling studies state in their abstracts
-# (`data/published_values.csv`, each with the sentence that states it and a comparison rule
-# written before any model value was computed), beside the model's values under the thesis
-# load and the measured loads scaled to each study's power, under every saddle and foot
-# reading; then fig8_01, the cadence of least average moment against power.
-# Figs 4.66-4.71 put the model's moments beside Hull & Jorge (1985) and Redfield & Hull
-# (1986); no digitised copy of their curves exists, so those panels say "reference
-# pending". Then the constant-power check over the section 4.6 saddle heights and the model
-# driven by measured pedal loads (Park & Caldwell; Kautz et al. 1991). Assumptions:
-# `data/validation_README.md`, `data/published_values_README.md`.
+# **What it computes.** Whether the model's *joint moments* (the turning effect, in N m, the
+# muscles must produce about ankle, knee and hip) agree with what others measured. First the
+# numbers published cycling studies state in their abstracts (`data/published_values.csv`,
+# each with the sentence that states it and a comparison rule written before any model value
+# was computed), beside the model's values under the thesis's pedal load and under measured
+# loads scaled to each study's power, for every reading of saddle height and foot angle;
+# then the cadence of least average moment against power. Figs 4.66-4.71 put the model
+# beside Hull & Jorge (1985) and Redfield & Hull (1986): no digitised copy of their curves
+# exists, so those panels say "reference pending". Last, the constant-power check over the
+# section 4.6 saddle heights and the model driven by measured pedal loads (Park & Caldwell;
+# Kautz et al. 1991). Assumptions: `data/validation_README.md`,
+# `data/published_values_README.md`.
+#
+# **What to change.** `model` (`"printed"`: the equations as printed; `"consistent"`: the
+# re-derived model) and, with it, the paths of its tables; `saddle_pct` or `accel_m_s2`. Run
+# from JupyterLab, everything it writes goes to `scratch/` at the top of the project (git
+# ignores it, the pipeline never reads it); only the pipeline (`snakemake`), which passes
+# its own output paths, writes `figures/` and `results/`.
+#
+# **Words used below.** A *reading* is one way of taking something the thesis leaves open
+# (how saddle height is measured, which way the foot angle is counted); each model has a
+# default reading and the others are options. *Saddle height* is a percentage of the leg's
+# length, foot + shank + thigh (eq. 3.117); a height the leg cannot reach all round is
+# replaced by the nearest one it reaches and marked *substituted*. Ids such as `E-REACH`
+# name errata of the printed thesis (`data/errata.csv`).
 
 # %% tags=["parameters"]
 model = "consistent"  # "printed" or "consistent"
 profiles_csv = "../results/sweeps/consistent/profiles.csv"  # per-angle sweep table
-out_dir = "../results/validation/consistent"  # CSV tables and the validation plots
-fig_dir = "../figures/consistent"  # registered figures fig4_66 ... fig4_71b
+out_dir = "../scratch/validation/consistent"  # CSV tables and the validation plots
+fig_dir = "../scratch/figures/consistent"  # registered figures fig4_66 ... fig4_71b
 formats = "png"  # their files: png, or png,pdf for vector copies too
-status_csv = "../results/figstatus/consistent/validation.csv"  # figure,status for the index
+status_csv = "../scratch/figstatus/consistent/validation.csv"  # figure,status for the index
 reach_csv = "../results/sweeps/reach.csv"  # reachable saddle heights per model and reading
 saddle_pct = 100.0  # Figs 4.66-4.68: not stated (pipeline default); 4.69-4.71: 100 %
 accel_m_s2 = 0.0  # Figs 4.69-4.71: not stated; zero is constant crank speed (Hull and Jorge)

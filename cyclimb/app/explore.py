@@ -39,12 +39,58 @@ from cyclimb.model.solver import Result
 #: may want to look.
 SLIDERS = {
     "rpm": (5.0, 130.0, 1.0, "crank speed [rpm]"),
-    "accel": (0.0, 5.0, 0.1, "acceleration [m/s^2]"),
-    "saddle_pct": (20.0, 105.0, 0.5, "saddle height [% of L]"),
+    "accel": (0.0, 5.0, 0.1, "bicycle acceleration [m/s^2]"),
+    "saddle_pct": (20.0, 105.0, 0.5, "saddle height [% of leg length]"),
     "height": (1.2, 2.2, 0.01, "rider height [m]"),
     "mass": (40.0, 150.0, 1.0, "rider mass [kg]"),
-    "crank_angle_deg": (0.0, 355.0, 5.0, "crank angle [deg]"),
+    "crank_angle_deg": (0.0, 355.0, 5.0, "crank angle of the figure [deg]"),
 }
+
+#: The model control: each value in words.
+MODEL_WORDS = {"consistent": "consistent re-derivation", "printed": "equations as printed"}
+
+#: Each option the thesis leaves open, in words: (control label, {value: words}). The code
+#: names (``saddle_definition=hip_to_pedal``) are the controls' tooltips.
+OPTION_WORDS: dict[str, tuple[str, dict[str, str]]] = {
+    "foot_reference": ("foot angle measured from", {
+        "horizontal": "the horizontal (eq. 3.17)", "vertical": "the vertical (Fig 3.8)"}),
+    "saddle_definition": ("saddle height measured", {
+        "vertical": "vertically, hip to crank axis (Table 4.1)",
+        "hypotenuse": "straight, hip to crank axis (section 3.1.7)",
+        "hip_to_pedal": "straight, hip to pedal at the bottom (section 3.1.7)"}),
+    "pedal_load": ("horizontal pedal load", {
+        "tangential": "the crank force's horizontal part",
+        "propulsive": "what drives the bicycle (eq. 3.15)"}),
+    "travel_direction": ("bicycle travels towards", {
+        "+x": "+x (ahead of the crank axis)", "-x": "-x (behind it)"}),
+    "knee_branch": ("knee bends", {"plus": "one way (eq. 3.44, + root)",
+                                   "minus": "the other way (eq. 3.44, - root)"}),
+    "com_location": ("segment centres of mass", {
+        "midpoint": "at mid-length", "anthropometric": "from the body-segment table"}),
+    "anthropometry": ("body-segment table", {
+        "winter2009": "Winter (2009)", "deleva1996_male": "de Leva (1996), men"}),
+    "quadratic_constant": ("printed knee equation", {
+        "eq3.40": "constant of eq. 3.40", "eq3.39": "constant of eq. 3.39"}),
+}
+DEFAULT_WORDS = "the model's default"
+
+
+def option_choices(name: str) -> list[tuple[str, str]]:
+    """(words, value) pairs of option ``name`` for a dropdown, the model's default first."""
+    words = OPTION_WORDS[name][1]
+    return [(DEFAULT_WORDS, "default")] + [(words[v], v) for v in OPTION_CHOICES[name]]
+
+
+def describe_options(opts) -> str:
+    """The resolved options in words, e.g. 'saddle height measured straight, hip to ...'."""
+    if opts is None:
+        return "options not allowed for this model"
+    parts = []
+    for name in OPTION_CHOICES:
+        value = getattr(opts, name)
+        label, words = OPTION_WORDS[name]
+        parts.append(f"{label} {words.get(value, 'as printed')}")
+    return "; ".join(parts)
 
 
 @dataclass(frozen=True)
@@ -96,8 +142,20 @@ class View:
     def reachable(self) -> bool:
         return self.result is not None and bool(np.all(self.result.reachable))
 
+    def describe(self) -> str:
+        """In words: the model, the mean |M| of each joint (or why there is none) and the
+        options in force."""
+        s = self.state
+        head = f"{MODEL_WORDS[s.model]}"
+        if not self.reachable:
+            what = self.message
+        else:
+            what = "mean joint moment over a revolution: " + ", ".join(
+                f"{j} {float(self.result.mean_abs(j)):.1f} N m" for j in model_mod.JOINTS)
+        return f"{head}: {what}. Options in force: {describe_options(self.options)}."
+
     def summary(self) -> str:
-        """One line: model, resolved options and the mean |M| (or the message)."""
+        """One line: model, resolved options (code names) and the mean |M| (or the message)."""
         s = self.state
         head = f"model={s.model} {_options_text(self.options)}"
         if not self.reachable:
@@ -222,6 +280,9 @@ class Explorer:
 
         self.state = state or State()
         self.fig, self.axes = explorer_figure()
+        # Shown only through the widget (or saved): a figure left open in pyplot would be
+        # drawn a second time below the widget by the inline backend at the end of the cell.
+        _forget_in_pyplot(self.fig)
         self._draw = draw_explorer
         self.view = update(self.state)
         self._artists = self._draw(self.axes, self.view)
@@ -256,19 +317,24 @@ class Explorer:
 
     def widget(self):
         """The controls and the figure as one ipywidgets box."""
+        import html
+
         import ipywidgets as w
         from IPython.display import display
 
         controls = {}
         for name, (lo, hi, step, desc) in SLIDERS.items():
             controls[name] = w.FloatSlider(value=getattr(self.state, name), min=lo, max=hi,
-                                           step=step, description=desc, continuous_update=False,
+                                           step=step, description=desc, tooltip=name,
+                                           continuous_update=False,
                                            style={"description_width": "initial"})
-        controls["model"] = w.Dropdown(options=MODELS, value=self.state.model,
-                                       description="model")
-        for name, choices in OPTION_CHOICES.items():
-            controls[name] = w.Dropdown(options=("default",) + choices, value="default",
-                                        description=name, style={"description_width": "initial"})
+        controls["model"] = w.Dropdown(options=[(MODEL_WORDS[m], m) for m in MODELS],
+                                       value=self.state.model, description="model",
+                                       tooltip="model", style={"description_width": "initial"})
+        for name in OPTION_CHOICES:
+            controls[name] = w.Dropdown(options=option_choices(name), value="default",
+                                        description=OPTION_WORDS[name][0], tooltip=name,
+                                        style={"description_width": "initial"})
         out = w.Output()
         label = w.HTML()
 
@@ -278,7 +344,7 @@ class Explorer:
             with out:
                 out.clear_output(wait=True)
                 display(self.fig)
-            label.value = (f"<code>{self.view.summary()}</code> "
+            label.value = (f"{html.escape(self.view.describe())} "
                            f"(update and redraw {1000 * (time.perf_counter() - t0):.0f} ms)")
 
         for c in controls.values():
@@ -286,6 +352,46 @@ class Explorer:
         show()
         return w.VBox([w.HBox([w.VBox(list(controls.values())[:6]),
                                w.VBox(list(controls.values())[6:])]), label, out])
+
+
+def _forget_in_pyplot(fig) -> None:
+    """Remove ``fig`` from pyplot's figure manager; it stays drawable and savable."""
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+
+
+#: How the figure key names a matplotlib colour (hue bands [deg], from HSV).
+_HUE_NAMES = ((15, "red"), (45, "orange"), (70, "yellow"), (170, "green"), (260, "blue"),
+              (330, "purple"), (360, "red"))
+
+
+def colour_name(color) -> str:
+    """Plain name of a matplotlib colour: grey or black for unsaturated ones, else its hue."""
+    import colorsys
+
+    from matplotlib.colors import to_rgb
+
+    h, s, v = colorsys.rgb_to_hsv(*to_rgb(color))
+    if s < 0.2:
+        return "black" if v < 0.2 else "grey"
+    deg = 360 * h
+    return next(name for top, name in _HUE_NAMES if deg < top)
+
+
+def figure_key() -> str:
+    """The explorer's figure in words, colours named from the colours drawn."""
+    from matplotlib.colors import to_rgb
+
+    from cyclimb.figures.linkage import SEGMENTS
+
+    segs = ", ".join(f"{name} ({colour_name(to_rgb(c))})" for name, _, _, c in SEGMENTS)
+    return (f"**Explorer.** Left: the leg and crank at the chosen crank angle: {segs}; the "
+            "cross is the crank axis, the square the hip, the dots the pedal, ankle and knee. "
+            "Right: ankle, knee and hip moments over one revolution, the total in black and "
+            "its parts as the legend below names them (crank torque, vertical and horizontal "
+            "pedal load, the joint below); the grey vertical line is the crank angle of the "
+            "figure on the left.")
 
 
 def has_frontend() -> bool:
@@ -427,8 +533,9 @@ def main(argv=None) -> int:
     return 0
 
 
-__all__ = ["SLIDERS", "Explorer", "State", "View", "has_frontend", "revolution_points",
-           "stick_points", "time_updates", "update"]
+__all__ = ["MODEL_WORDS", "OPTION_WORDS", "SLIDERS", "Explorer", "State", "View",
+           "colour_name", "describe_options", "figure_key", "has_frontend", "option_choices",
+           "revolution_points", "stick_points", "time_updates", "update"]
 
 if __name__ == "__main__":
     raise SystemExit(main())

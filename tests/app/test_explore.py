@@ -106,3 +106,62 @@ def test_animation_draws_the_linkage_wherever_it_closes(tmp_path):
 def test_cli_requires_output(argv):
     with pytest.raises(SystemExit):
         explore.main(argv)
+
+
+def test_explorer_figure_is_drawn_once():
+    """The widget shows the figure; none is left open in pyplot, which the inline backend
+    would draw a second time below the widget."""
+    import matplotlib.pyplot as plt
+
+    plt.close("all")
+    ex = explore.Explorer(explore.State())
+    box = ex.widget()
+    assert plt.get_fignums() == []
+    assert box is not None and ex.fig.axes  # still drawable: the widget displays it
+    plt.close("all")
+
+
+@pytest.mark.parametrize("color,name", [("#00B945", "green"), ("#FF9500", "orange"),
+                                        ("#0C5DA5", "blue"), ("#FF2C00", "red"),
+                                        ("0.3", "grey"), ("k", "black")])
+def test_colour_names(color, name):
+    assert explore.colour_name(color) == name
+
+
+def test_figure_key_names_the_colours_drawn():
+    """The text under the explorer names each segment by the colour its line is drawn in
+    (under the compendium style, whose colour cycle decides what C2 looks like)."""
+    import matplotlib.pyplot as plt
+
+    with plt.style.context("cyclimb.figures.paper"):
+        ex = explore.Explorer(explore.State())
+        key = explore.figure_key()
+        drawn = {line.get_label(): explore.colour_name(line.get_color())
+                 for line in ex.axes[0].lines if not line.get_label().startswith("_")}
+    assert set(drawn) == {"crank", "foot", "shank", "thigh"}
+    for segment, colour in drawn.items():
+        assert f"{segment} ({colour})" in key
+    assert drawn["foot"] == "orange" and "foot (green)" not in key
+
+
+def test_controls_say_what_they_mean_in_words():
+    import re
+
+    import ipywidgets as w
+
+    ex = explore.Explorer(explore.State())
+    box = ex.widget()
+    controls = [c for column in box.children[0].children for c in column.children]
+    code_name = re.compile(r"\b[a-z]+_[a-z0-9_]+\b|=|\beq3\.\d+")
+    tooltips = set()
+    for c in controls:
+        assert not code_name.search(c.description), c.description
+        tooltips.add(c.tooltip)
+        if isinstance(c, w.Dropdown):
+            for label, _value in c.options:
+                assert not code_name.search(label), (c.tooltip, label)
+    # the code names are the tooltips
+    assert {"saddle_definition", "quadratic_constant", "rpm", "model"} <= tooltips
+    words = dict(next(c for c in controls if c.tooltip == "saddle_definition").options)
+    assert words["straight, hip to pedal at the bottom (section 3.1.7)"] == "hip_to_pedal"
+    assert not code_name.search(ex.view.describe().split("Options in force")[0])

@@ -19,7 +19,8 @@ from jupytext.formats import guess_format
 ROOT = Path(__file__).resolve().parents[2]
 NOTEBOOKS = ROOT / "notebooks"
 SOURCES = sorted(NOTEBOOKS.glob("*.py"))
-KERNEL_NAMES = {"python3", "cyclimb"}
+#: The kernel `make` registers (display name "Python (cyclimb)").
+KERNEL_NAMES = {"cyclimb"}
 
 if SOURCES:
     SOURCE_PARAMS = [pytest.param(path, id=path.name) for path in SOURCES]
@@ -56,7 +57,7 @@ def test_source_is_jupytext_percent_with_kernelspec(path):
         f"{path.name}: kernelspec name {kernelspec.get('name')!r} not in {sorted(KERNEL_NAMES)}"
     )
     assert kernelspec.get("language") == "python"
-    assert kernelspec.get("display_name"), f"{path.name}: kernelspec has no display_name"
+    assert kernelspec.get("display_name") == "Python (cyclimb)", path.name
 
 
 @pytest.mark.parametrize("path", SOURCE_PARAMS)
@@ -131,3 +132,65 @@ def test_rules_pass_every_path_parameter():
                 paths.add(target.id)
         passed = set(re.findall(r"-p (\w+) ", block))
         assert paths <= passed, f"{name}: the rule does not pass {sorted(paths - passed)}"
+
+
+def _output_parameters(block: str) -> set[str]:
+    """Notebook parameters a rule fills from its outputs: ``-p name {output...}``, or
+    ``-p name {params.x}`` with ``x=lambda wc, output: ...``."""
+    import re
+
+    from_output = {m.group(1) for m in re.finditer(r"-p (\w+) \{output\.", block)}
+    params = {m.group(1) for m in re.finditer(r"(\w+)=lambda wc, output:", block)}
+    from_params = {m.group(1) for m in re.finditer(r"-p (\w+) \{params\.(\w+)", block)
+                   if m.group(2) in params}
+    return from_output | from_params
+
+
+def test_notebooks_run_by_hand_write_to_scratch_only():
+    """Every parameter a rule fills from its declared outputs defaults to a path under
+    ../scratch/ (git-ignored, read by no rule): a notebook run from JupyterLab cannot
+    overwrite the pipeline's figures or tables; only the rule's -p values point there."""
+    import ast
+
+    ignored = (ROOT / ".gitignore").read_text().split()
+    assert "/scratch/" in ignored
+    rules = "\n".join(p.read_text() for p in (ROOT / "workflow" / "rules").glob("*.smk"))
+    assert "scratch" not in rules + (ROOT / "Snakefile").read_text()
+    checked = 0
+    for name, block in _rule_blocks():
+        cell = next(c for c in jupytext.read(NOTEBOOKS / f"{name}.py").cells
+                    if "parameters" in c.metadata.get("tags", []))
+        defaults = {}
+        for node in ast.parse(cell.source).body:
+            target = getattr(node, "target", None) or getattr(node, "targets", [None])[0]
+            if isinstance(getattr(node, "value", None), ast.Constant):
+                defaults[target.id] = node.value.value
+        for param in _output_parameters(block):
+            if param in defaults:
+                assert str(defaults[param]).startswith("../scratch/"), (
+                    f"{name}.py: {param} = {defaults[param]!r} writes where the pipeline does")
+                checked += 1
+    assert checked >= 10  # fig_dir, out_dir and status_csv of the six notebooks
+
+
+def test_jupytext_configuration_keeps_the_sources_as_committed(tmp_path):
+    """Read and written back through jupytext with what JupyterLab adds on running and
+    saving (language_info, widget state, cell execution metadata, outputs), every source
+    comes back byte for byte (notebooks/jupytext.toml and the headers' filters)."""
+    from jupytext.config import load_jupytext_configuration_file
+
+    config = load_jupytext_configuration_file(str(NOTEBOOKS / "jupytext.toml"))
+    for path in SOURCES:
+        text = path.read_text()
+        nb = jupytext.reads(text, fmt="py:percent")
+        nb.metadata["language_info"] = {"name": "python", "version": "3.11.2"}
+        nb.metadata["widgets"] = {"application/vnd.jupyter.widget-state+json": {}}
+        nb.metadata["kernelspec"] = {"display_name": "Python (cyclimb)", "language": "python",
+                                     "name": "cyclimb"}
+        for cell in nb.cells:
+            cell.metadata["execution"] = {"iopub.status.busy": "2026-01-01T00:00:00Z"}
+            cell.metadata["scrolled"] = True
+            if cell.cell_type == "code":
+                cell.execution_count = 1
+                cell.outputs = [nbformat.v4.new_output("stream", text="x")]
+        assert jupytext.writes(nb, fmt="py:percent", config=config) == text, path.name
