@@ -149,7 +149,8 @@ def lab(built_copy, tmp_path_factory):
                 break
         except OSError:
             if proc.poll() is not None:
-                raise AssertionError("jupyter lab exited:\n" + (home / "lab.log").read_text())
+                raise AssertionError("jupyter lab exited:\n"
+                                     + (home / "lab.log").read_text()) from None
             time.sleep(0.5)
     try:
         yield url, home / "lab.log"
