@@ -44,7 +44,7 @@ models: str = "consistent,printed"  # comma-separated models that were run
 saddle_pct: str = "72,75,80,85,90,95,100"  # section 4.6 saddle heights [%]
 sweeps_dir: str = "../results/sweeps"  # <model>/averages.csv: the Table 4.1 rider's averages
 inputs: str = "uncertainty_inputs.csv"  # the input table in data/ (config uncertainty.inputs)
-excluded_csv: str = "../results/uncertainty/excluded.csv"  # what the sampling rule left out
+excluded_csv: str = "../scratch/uncertainty/excluded.csv"  # what the sampling rule left out
 
 # %%
 from cyclimb.app.notebook_params import check_parameters
