@@ -345,6 +345,86 @@ def _check_uncertainty(config) -> None:
                                                           "the second")
 
 
+BYTES_PER_CONDITION_ANGLE = 400
+"""Peak memory of a sweep job per condition (cadence x acceleration x saddle height) and
+crank angle [bytes]: 315 measured on the development machine (a 1,260-cadence sweep of 6
+accelerations, 7 heights and 72 angles peaked 1,031 MiB above a 126-cadence one, i.e. per
+3.43 M added condition-angles; the tidy per-angle table holds about 40 float columns),
+rounded up."""
+
+BYTES_PER_SAMPLE = 1000
+"""Memory of one Monte Carlo sample in the merge job [bytes]: its record is 472 bytes (59
+fields), held twice while the chunks are concatenated, rounded up."""
+
+
+def memory_limit() -> int:
+    """Bytes one job may use: half the machine's physical memory (``snakemake -j2`` runs two
+    jobs at once; the rest is for the system)."""
+    import os
+
+    try:
+        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") // 2
+    except (ValueError, OSError, AttributeError):
+        return 8 << 30
+
+
+def _size(n_bytes: float) -> str:
+    for unit, scale in (("TiB", 1 << 40), ("GiB", 1 << 30), ("MiB", 1 << 20)):
+        if n_bytes >= scale:
+            return f"{n_bytes / scale:.1f} {unit}"
+    return f"{n_bytes / 1024:.1f} KiB"
+
+
+def study_sizes(config: Mapping) -> list[tuple[str, str, float]]:
+    """Each study's estimated peak memory: ``(key, what, bytes)``, ``key`` the config key
+    with the largest factor (the one to reduce).
+
+    The sweep (and each reading of the reading sweeps, one at a time): cadences (the grid
+    and ``profile_rpm``) x accelerations x saddle heights x crank angles x
+    :data:`BYTES_PER_CONDITION_ANGLE`; the constant-power study likewise over its grid,
+    heights and power factors; the Monte Carlo merge: samples x :data:`BYTES_PER_SAMPLE`.
+    """
+    sweep, angles = config["sweep"], int(config["n_angles"])
+    grid = config_grid(sweep["cadence_rpm"])
+    n_rpm = len(set(float(v) for v in grid) | {float(v) for v in sweep["profile_rpm"]})
+    factors = {"sweep.cadence_rpm": n_rpm, "sweep.accel_m_s2": len(sweep["accel_m_s2"]),
+               "sweep.saddle_pct": len(sweep["saddle_pct"]), "n_angles": angles}
+    out = [_product("sweep", factors, "cadences", "accelerations", "saddle heights",
+                    "crank angles")]
+    cp = config.get("constant_power")
+    if cp:
+        factors = {"constant_power.cadence_rpm":
+                   len(config_grid(cp["cadence_rpm"], "constant_power.cadence_rpm")),
+                   "constant_power.saddle_pct": len(cp.get("saddle_pct", [])) or 1,
+                   "constant_power.power_factors": len(cp.get("power_factors", [])) or 1,
+                   "n_angles": angles}
+        out.append(_product("constant-power study", factors, "cadences", "saddle heights",
+                            "power factors", "crank angles"))
+    n = int(config["uncertainty"]["monte_carlo"]["n_samples"])
+    out.append(("uncertainty.monte_carlo.n_samples",
+                f"the Monte Carlo merge holds {n:,} samples", float(n) * BYTES_PER_SAMPLE))
+    return out
+
+
+def _product(study, factors, *words):
+    count = math.prod(factors.values())
+    key = max(factors, key=factors.get)
+    what = " x ".join(f"{v:,} {w}" for v, w in zip(factors.values(), words, strict=True))
+    return key, f"the {study} computes {what} = {count:,} condition-angles", \
+        float(count) * BYTES_PER_CONDITION_ANGLE
+
+
+def _check_sizes(config, limit: int | None = None) -> None:
+    """Refuse a study whose estimated memory (:func:`study_sizes`) exceeds the limit."""
+    limit = memory_limit() if limit is None else limit
+    for key, what, n_bytes in study_sizes(config):
+        if n_bytes > limit:
+            raise ConfigError(
+                f"config {key}: {what}, about {_size(n_bytes)} of memory, more than the "
+                f"{_size(limit)} a job may use here (half of this machine's memory); make "
+                f"{key} smaller (nothing was run; existing results are unchanged)")
+
+
 def _check_mirror(config, root: Path) -> None:
     """The measured-data mirror, however given (config ``external_mirror``, else
     ``$CYCLIMB_EXTERNAL_MIRROR``), is a folder holding every file with its sha256."""
@@ -393,6 +473,7 @@ def check(config: Mapping, *, figure_ids: Sequence[str] = (), root: str | Path =
             config_grid(config["published"][name], f"published.{name}")
     _check_figures(config, figure_ids)
     _check_uncertainty(config)
+    _check_sizes(config)
     _check_mirror(config, Path(root))
     reach = _Reach(int(config["n_angles"]))
     _check_saddle_heights(config, reach)

@@ -143,6 +143,18 @@ BAD = [
     ("bad_model", {"models": ["guessed"]}, "models[0]='guessed'", "is not one of"),
     ("n_samples_text", {"uncertainty": {"monte_carlo": {"n_samples": "lots"}}},
      "uncertainty.monte_carlo.n_samples='lots'", "not of type 'integer'"),
+    ("million_cadences", {"sweep": {"cadence_rpm": {"start": 5, "stop": 130,
+                                                    "step": 0.000125}}},
+     "config sweep.cadence_rpm: the sweep computes 1,000,001 cadences x 6 accelerations x 7 "
+     "saddle heights x 72 crank angles", "about 1.1 TiB of memory, more than the"),
+    ("angles_times_grid", {"n_angles": 3600, "sweep": {"cadence_rpm": {"start": 5,
+                                                                       "stop": 130,
+                                                                       "step": 0.01}}},
+     "config sweep.cadence_rpm: the sweep computes 12,501 cadences", "make sweep.cadence_rpm "
+     "smaller"),
+    ("too_many_samples", {"uncertainty": {"monte_carlo": {"n_samples": 10**11}}},
+     "config uncertainty.monte_carlo.n_samples: the Monte Carlo merge holds "
+     "100,000,000,000 samples", "about 90.9 TiB"),
 ]
 
 
@@ -319,6 +331,8 @@ def test_a_bad_mirror_stops_snakemake_with_one_line(workdir, tmp_path, how, case
     ('sweep={"saddle_pct": [150, 100]}', "config sweep.saddle_pct[0]=150"),
     ('figures={"only": ["fig9_99"]}', "config figures.only[0]='fig9_99'"),
     ('uncertainty={"monte_carlo": {"n_chunks": 20000}}', "n_chunks=20000"),
+    ('sweep={"cadence_rpm": {"start": 5, "stop": 130, "step": 0.000125}}',
+     "config sweep.cadence_rpm: the sweep computes 1,000,001 cadences"),
 ])
 def test_bad_value_stops_snakemake_with_one_line(workdir, override, message):
     before = sorted(p.relative_to(workdir) for p in workdir.rglob("*") if p.is_file())
@@ -424,3 +438,13 @@ def test_unusable_default_config_stops_snakemake_with_one_line(workdir, tmp_path
     lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("error:")]
     assert lines == [f"error: config file config/config.yaml: {lines[0].split(': ', 2)[2]}"]
     assert CONFIG_FILES[case][1] in lines[0]
+
+
+def test_default_studies_fit_and_the_limit_is_named():
+    cfg = merged()
+    sizes = cc.study_sizes(cfg)
+    assert [k for k, _, _ in sizes] == ["sweep.cadence_rpm", "constant_power.cadence_rpm",
+                                        "uncertainty.monte_carlo.n_samples"]
+    assert max(b for _, _, b in sizes) < 200 * 2**20  # the default run: under 200 MiB each
+    with pytest.raises(cc.ConfigError, match=r"more than the 1\.0 MiB a job may use here"):
+        cc._check_sizes(cfg, limit=2**20)
