@@ -14,6 +14,9 @@ cells, save. Then:
   empty and ``snakemake -n`` plans exactly what it planned before the session: nothing, on
   a checkout built with ``make``.
 
+A second session runs ``explore.py``: the explorer's figure is shown once (inside the
+widget, no copy below it), its controls read in words and its key names the colours drawn.
+
 The built state is the checkout's own (``results/``, ``figures/``, ``.snakemake/`` ...,
 copied); a checkout without outputs (a fresh clone in CI) first builds, in the copy, the
 sweep tables chapter4 reads, on the reduced configuration ``config/ci.yaml``. Skips, saying
@@ -301,3 +304,30 @@ def test_student_session_leaves_sources_and_outputs_alone(built_copy, lab, drive
     # first) that is "Nothing to be done".
     assert _plan(root, config_args) == plan_before
     print(f"JupyterLab session (open, edit, run all, save, revert, save): {elapsed:.0f} s")
+
+
+def test_explorer_shows_one_figure_and_its_key_in_words(built_copy, lab, driver):
+    """notebooks/explore.py in JupyterLab: the widget shows the figure once (no second copy
+    below it), the controls read in words, and the key names the colours drawn."""
+    from selenium.webdriver.common.by import By
+
+    url, _ = lab
+    driver.get(f"{url}/lab/tree/explore.py?token={TOKEN}")
+    _wait(driver, lambda d: len(_js(d, _PROMPTS)) >= 3, "explore to open as a notebook")
+    _wait(driver, lambda d: _js(d, """return document.querySelector(
+        '.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook-ExecutionIndicator')
+        ?.getAttribute('data-status');""") == "idle", "the kernel to start")
+    _menu(driver, "Run", "Run All Cells")
+    _wait(driver, lambda d: (p := _js(d, _PROMPTS)) and all(
+        x.strip("[]:").isdigit() for x in p), "every cell to run")
+    panel = ".jp-NotebookPanel:not(.lm-mod-hidden)"
+    _wait(driver, lambda d: d.find_elements(By.CSS_SELECTOR, f"{panel} .widget-dropdown"),
+          "the explorer's controls")
+    _wait(driver, lambda d: d.find_elements(By.CSS_SELECTOR, f"{panel} .jp-OutputArea img"),
+          "the explorer's figure")
+    time.sleep(2)  # any second copy would be rendered by now
+    images = driver.find_elements(By.CSS_SELECTOR, f"{panel} .jp-OutputArea img")
+    assert len(images) == 1, f"{len(images)} figures drawn"
+    text = driver.find_element(By.CSS_SELECTOR, panel).text
+    assert "foot (orange)" in text and "foot (green)" not in text
+    assert "saddle height measured" in text and "quadratic_constant=" not in text
