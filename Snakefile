@@ -70,5 +70,12 @@ onstart:
         )
 
 
+onerror:
+    # The one-line cause of each failed job, from its log, next to Snakemake's report.
+    from cyclimb.app.job_errors import report
+
+    report(log)
+
+
 # A deleted data table stops the run here (Snakemake alone would keep stale outputs).
 check_data_inputs()

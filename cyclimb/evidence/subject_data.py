@@ -15,6 +15,7 @@ import numpy as np
 import pandas as pd
 
 from cyclimb.io.files import sha256
+from cyclimb.io.schema import Column, TableSchema
 
 JOINTS = ("ankle", "knee", "hip")
 SADDLE_PCT = (95.0, 75.0, 40.0)  # Tables 3.1-3.6 headings
@@ -25,6 +26,19 @@ _ALLOWED = {"table": {"3.1", "3.2", "3.3", "3.4", "3.5", "3.6"},
             "sex": {"female", "male", "not_stated"},
             "joint": set(JOINTS)}
 SWEPT_RANGE_PCT = (72.0, 100.0)  # Table 4.1 item 5 (thesis line 885)
+#: Every cell of data/subject_responses.csv, checked when read (file, line, column, value).
+RESPONSES_SCHEMA = TableSchema("data/subject_responses.csv", (
+    Column("table", allowed=tuple(sorted(_ALLOWED["table"]))),
+    Column("subject"),
+    Column("group", allowed=tuple(sorted(_ALLOWED["group"]))),
+    Column("sex", allowed=tuple(sorted(_ALLOWED["sex"]))),
+    Column("weight_kg", "number", low=0.0, low_open=True),
+    Column("height_m", "number", low=0.0, low_open=True),
+    Column("saddle_pct", "number", low=0.0, low_open=True),
+    Column("rpm", "number", low=0.0, low_open=True, empty=True),
+    Column("joint", allowed=JOINTS),
+    Column("response", "integer", low=0.0, low_open=True),
+))
 
 
 class _Frame:
@@ -127,6 +141,10 @@ def load_responses(path: str | Path, *, sha256_path: str | Path | None = None) -
         A ``sha256sum``-format file (``data/subject_responses.sha256``); if
         given the digest must match.
     """
+    raw = RESPONSES_SCHEMA.read(path, typed=False)  # file, line, column, value of a bad cell
     if sha256_path is not None:
         verify_sha256(path, sha256_path)
-    return validate_responses(pd.read_csv(path, dtype=str, keep_default_na=False))
+    try:
+        return validate_responses(raw)
+    except ValueError as err:
+        raise ValueError(f"{path}: {err}") from None
