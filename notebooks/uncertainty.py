@@ -60,7 +60,7 @@ import pandas as pd
 from cyclimb.figures import save_figure
 from cyclimb.figures import uncertainty as fu
 from cyclimb.figures.style import COLUMN_WIDTH_IN, FULL_WIDTH_IN, model_name
-from cyclimb.studies import uncertainty as uq
+from cyclimb.studies import uncertainty
 
 plt.style.use("cyclimb.figures.paper")
 uq, figs = Path(uq_dir), Path(fig_dir)
@@ -83,8 +83,8 @@ nominal = {m: pd.read_csv(Path(sweeps_dir) / m / "averages.csv").query(
 # sampled rider whose own linkage cannot close there).
 
 # %%
-specs = uq.read_inputs(inputs)
-excluded = pd.concat([uq.admissible(specs, m).table for m in model_list], ignore_index=True)
+specs = uncertainty.read_inputs(inputs)
+excluded = pd.concat([uncertainty.admissible(specs, m).table for m in model_list], ignore_index=True)
 undefined = {m: float(1 - samples[m]["reachable_cad"].mean()) for m in model_list}
 excluded["share_undefined_samples"] = excluded["model"].map(undefined)
 Path(excluded_csv).parent.mkdir(parents=True, exist_ok=True)
