@@ -84,7 +84,8 @@ nominal = {m: pd.read_csv(Path(sweeps_dir) / m / "averages.csv").query(
 
 # %%
 specs = uncertainty.read_inputs(inputs)
-excluded = pd.concat([uncertainty.admissible(specs, m).table for m in model_list], ignore_index=True)
+excluded = pd.concat([uncertainty.admissible(specs, m).table for m in model_list],
+                     ignore_index=True)
 undefined = {m: float(1 - samples[m]["reachable_cad"].mean()) for m in model_list}
 excluded["share_undefined_samples"] = excluded["model"].map(undefined)
 Path(excluded_csv).parent.mkdir(parents=True, exist_ok=True)
