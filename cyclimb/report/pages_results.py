@@ -420,9 +420,11 @@ def uncertainty_page(ctx: Context) -> dict:
                              f"{model}, signed {joint} gap: constant")
                 continue
             top = g.sort_values("ST", ascending=False).iloc[0]
+            rng = (f", {float(g['min'].iloc[0]):.3g} to {float(g['max'].iloc[0]):.3g} N m over "
+                   "the runs" if "min" in g else "")
             what = ("claim indicator" if "crosses" in out else
                     f"signed {joint} minus ankle gap at the claimed speed (mean "
-                    f"{float(g['mean'].iloc[0]):.3g} N m)")
+                    f"{float(g['mean'].iloc[0]):.3g} N m{rng})")
             lines.append(f"{model}, {what}: most sensitive to {top.input} (total index "
                          f"{float(top.ST):.2f})")
         if lines:

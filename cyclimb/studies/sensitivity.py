@@ -49,8 +49,9 @@ class SobolResult:
         One row per output and input: ``S1, S1_conf, ST, ST_conf`` (confidence half-widths
         at ``conf_level``), ``n_nan`` (model runs with an undefined output; indices are NaN
         when it is non-zero), ``constant`` (the output never varies over the design, so
-        every index is 0) and ``mean`` (the output's mean over the design: for an
-        indicator, the share of runs where the claim holds).
+        every index is 0), ``mean`` (the output's mean over the design: for an
+        indicator, the share of runs where the claim holds), ``min`` and ``max`` (for a
+        signed gap: whether its sign ever changes).
     n_runs : int
         Model evaluations, N (d + 2).
     """
@@ -112,7 +113,9 @@ def analyze(prob, Y, *, num_resamples=200, conf_level=0.95, seed=0) -> pd.DataFr
     return pd.DataFrame({"input": prob["names"], "S1": si["S1"], "S1_conf": si["S1_conf"],
                          "ST": si["ST"], "ST_conf": si["ST_conf"], "n_nan": n_nan,
                          "constant": bool(not n_nan and np.ptp(Y) == 0),
-                         "mean": float(np.mean(Y)) if not n_nan else np.nan})
+                         "mean": float(np.mean(Y)) if not n_nan else np.nan,
+                         "min": float(np.min(Y)) if not n_nan else np.nan,
+                         "max": float(np.max(Y)) if not n_nan else np.nan})
 
 
 def _outputs(specs, x, cond, model, outputs, batch):
