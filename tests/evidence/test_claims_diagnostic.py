@@ -4,7 +4,7 @@
 - C4.10-01 and C4.4-02 read no model output: replacing every model table leaves the
   check's value unchanged.
 - C4.6-04: the ankle moment of both models does not depend on the saddle height, under
-  the default options and every other reading of them.
+  every combination of the options each model leaves open.
 - C4.9-01: the eq. 3.15 force is a straight line in the friction coefficient with slope
   M_BR g, whatever the rider, bicycle and acceleration.
 """
@@ -15,7 +15,8 @@ import pytest
 
 from cyclimb.evidence.claims import parse_arguments
 from cyclimb.evidence.claims_checks import CHECKS
-from cyclimb.model import bicycle
+from cyclimb.model import anthropometry, bicycle
+from cyclimb.model.params import OPTION_CHOICES, option_grid
 from cyclimb.studies import reading_sweeps, sweeps
 from tests.evidence.test_claim_checks_fail import (
     averages,
@@ -49,23 +50,30 @@ def test_a_check_that_reads_no_model_output_ignores_the_model_tables(claim_id):
         {k: v.tolist() for k, v in b.values.items()}
 
 
-def _readings(model):
-    return {"defaults": None, **reading_sweeps.other_readings(model)}
+def _grid(model):
+    """Every combination of the options the model leaves open (the full option grid)."""
+    names = sorted({k.split("=")[0] for k in reading_sweeps.other_readings(model)})
+    return option_grid(model, names)
 
 
 @pytest.mark.parametrize("model", ["printed", "consistent"])
 def test_the_ankle_moment_does_not_depend_on_the_saddle_height(model):
-    for name, opts in _readings(model).items():
-        kw = {} if opts is None else {"options": opts}
-        prof = sweeps.sweep(model, rpm=[64.0], accel=[0.0, 5.0], saddle_pct=[72.0, 80.0],
-                            **kw)
+    tested = 0
+    grid = _grid(model)
+    for opts in grid:
+        prof = sweeps.sweep(model, rpm=[64.0], accel=[0.0, 5.0],
+                            saddle_pct=[30.0, 50.0, 72.0, 80.0, 95.0], options=opts)
         prof = prof[prof["reachable"].astype(bool)]
-        if prof["saddle_pct"].nunique() < 2:
-            continue  # a reading that closes at one of the two heights only
+        heights = sorted(prof["saddle_pct"].unique())
+        if len(heights) < 2:
+            continue  # a combination that closes at one of the heights only
         w = prof.pivot_table(index=["accel_m_s2", "crank_angle_deg"], columns="saddle_pct",
                              values="ankle_Nm")
-        np.testing.assert_allclose(w[72.0], w[80.0], rtol=1e-9, atol=1e-9 * w.abs().max().max(),
-                                   err_msg=f"{model}, {name}")
+        for h in heights[1:]:
+            np.testing.assert_allclose(w[h], w[heights[0]], rtol=1e-9,
+                                       atol=1e-9 * w.abs().max().max(), err_msg=str(opts))
+        tested += 1
+    assert tested >= len(grid) // 2  # most combinations close at two heights or more
 
 
 def test_the_friction_force_is_a_straight_line_in_the_friction_coefficient():
@@ -75,3 +83,13 @@ def test_the_friction_force_is_a_straight_line_in_the_friction_coefficient():
         F = bicycle.propulsive_force(xdd, mu, M_BR=M_BR, g=g)
         np.testing.assert_allclose(np.diff(F, 2), 0.0, atol=1e-9 * np.abs(F).max())
         np.testing.assert_allclose(np.diff(F) / np.diff(mu), M_BR * g, rtol=1e-9)
+
+
+def test_the_thigh_is_heaviest_with_the_largest_inertia_in_every_table_for_any_rider():
+    # the segment masses and inertias are fixed fractions of the rider's mass and height,
+    # so the ordering of C4.4-02 is a property of the tables, not of a model output
+    for table in OPTION_CHOICES["anthropometry"]:
+        for H, M_R in ((1.5, 45.0), (1.75, 75.0), (2.05, 120.0)):
+            s = anthropometry.segments(H, M_R, anthropometry=table)
+            assert s.m_t > max(s.m_s, s.m_f), (table, H, M_R)
+            assert s.I_tcg > max(s.I_scg, s.I_fcg), (table, H, M_R)
