@@ -42,6 +42,10 @@ class OneLineParser(argparse.ArgumentParser):
     def error(self, message):
         self.exit(2, f"{self.prog}: error: {' '.join(message.split())}\n")
 
+    def _print_message(self, message, file=None):
+        if message:  # argparse's own would drop a write error (a full or closed stdout)
+            (file or sys.stderr).write(message)
+
 
 def angles_arg(text: str) -> int:
     """``--angles``: an integer in :data:`cyclimb.model.params.N_ANGLES_RANGE`."""
@@ -269,10 +273,14 @@ def main(argv=None) -> int:
         return 1
     sys.stdout = _GuardedStdout(real)
     try:
-        with np.errstate(all="ignore"), warnings.catch_warnings():
-            # floating-point edge cases at unreachable angles are masked, never printed
-            warnings.simplefilter("ignore", RuntimeWarning)
-            status = _run(argv)
+        try:
+            with np.errstate(all="ignore"), warnings.catch_warnings():
+                # floating-point edge cases at unreachable angles are masked, never printed
+                warnings.simplefilter("ignore", RuntimeWarning)
+                status = _run(argv)
+        except SystemExit:  # argparse after --help or an error: what it printed must arrive
+            sys.stdout.flush()
+            raise
         sys.stdout.flush()
         return status
     except StdoutError as err:

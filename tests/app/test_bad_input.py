@@ -198,8 +198,8 @@ class _FullStream:
         pass
 
 
-@pytest.mark.parametrize("argv", [["moments"], ["reach"], ["fit", "--height", "1.8",
-                                                            "--mass", "80"]])
+@pytest.mark.parametrize("argv", [["moments"], ["reach"], ["moments", "--help"],
+                                  ["fit", "--height", "1.8", "--mass", "80"]])
 def test_full_stdout_is_one_line_exit_1(argv, monkeypatch, capsys):
     monkeypatch.setattr(sys, "stdout", _FullStream())
     code = main(argv)
