@@ -154,7 +154,8 @@ def _check(path: Path, src: ExternalSource) -> Path:
 
 def check_mirror(mirror: str | os.PathLike, *, table: str | Path | None = None,
                  given_as: str = "mirror") -> None:
-    """Every file of ``table`` is in ``mirror`` with its recorded sha256.
+    """Every file of ``table`` is in ``mirror`` with its recorded sha256 (a derived file,
+    one without a public address, may be absent).
 
     Raises
     ------
@@ -169,6 +170,8 @@ def check_mirror(mirror: str | os.PathLike, *, table: str | Path | None = None,
     for src in sources(table):
         path = mirror / src.relative_path
         if not path.is_file():
+            if not src.url:
+                continue  # derived, never fetched by the pipeline: optional in a mirror
             raise MirrorError(f"{given_as} {mirror} has no {src.relative_path} ({src.id})")
         actual = sha256(path)
         if actual != src.sha256:

@@ -243,3 +243,17 @@ def test_kautz_loader_rejects_wrong_shape(tmp_path, mirror):
     short.write_text("\n".join(short.read_text().splitlines()[:19]) + "\n")
     with pytest.raises(ValueError, match=r"expected \(20, 102\)"):
         load_kautz(short, mirror / "kautz1991" / "Kautz1991b.csv")
+
+
+def test_a_mirror_may_lack_only_the_derived_files(mirror, tmp_path):
+    copy = tmp_path / "mirror"
+    shutil.copytree(mirror, copy)
+    derived = [s for s in sources() if not s.url]
+    assert derived
+    for s in derived:
+        (copy / s.relative_path).unlink()
+    check_mirror(copy)
+    fetched = next(s for s in sources() if s.url)
+    (copy / fetched.relative_path).unlink()
+    with pytest.raises(MirrorError, match=f"has no {fetched.relative_path}"):
+        check_mirror(copy)
