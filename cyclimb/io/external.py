@@ -25,13 +25,14 @@ import os
 import tempfile
 import urllib.error
 import urllib.request
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from cyclimb.io.files import REPO_DIR, data_dir, sha256
+from cyclimb.io.schema import Column, TableSchema
 
 MIRROR_ENV = "CYCLIMB_EXTERNAL_MIRROR"
 """Environment variable naming a local mirror folder (set by ``.ci/run`` and the tests)."""
@@ -127,11 +128,31 @@ class ExternalSource:
     licence_note: str
 
 
+#: The columns of ``data/external_sources.csv``, checked when it is read.
+SOURCES_SCHEMA = TableSchema("data/external_sources.csv", (
+    Column("id", pattern=r"[a-z0-9_]+"),
+    Column("relative_path"),
+    Column("url", pattern=r"(https://\S+)?", empty=True),
+    Column("sha256", pattern=r"[0-9a-f]{64}"),
+    Column("reference"),
+    Column("licence"),
+    Column("licence_note"),
+))
+
+
 def sources(path: str | Path | None = None) -> tuple[ExternalSource, ...]:
-    """Read the table of external files (default ``data/external_sources.csv``)."""
+    """Read the table of external files (default ``data/external_sources.csv``).
+
+    Raises
+    ------
+    DataTableError
+        Naming the file, line, column and value of a bad cell (:data:`SOURCES_SCHEMA`).
+    """
     path = data_dir() / "external_sources.csv" if path is None else path
-    frame = pd.read_csv(path, dtype=str, keep_default_na=False)
-    return tuple(ExternalSource(**rec) for rec in frame.to_dict(orient="records"))
+    frame = SOURCES_SCHEMA.read(path)
+    names = [f.name for f in fields(ExternalSource)]
+    return tuple(ExternalSource(**{k: rec[k] for k in names})
+                 for rec in frame.to_dict(orient="records"))
 
 
 def source(id: str, *, table: str | Path | None = None) -> ExternalSource:

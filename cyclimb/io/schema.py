@@ -25,8 +25,9 @@ from cyclimb.io.files import DataTableError
 class Column:
     """One column: ``kind`` ``'text'``, ``'number'`` or ``'integer'``.
 
-    ``allowed`` (text) lists the values allowed; ``low``/``high`` (numbers) the range,
-    ``low`` excluded when ``low_open``; ``empty`` allows an empty cell.
+    ``allowed`` (text) lists the values allowed, ``pattern`` (text) a regular expression
+    each value must match in full; ``low``/``high`` (numbers) the range, ``low`` excluded
+    when ``low_open``; ``empty`` allows an empty cell.
     """
 
     name: str
@@ -36,10 +37,13 @@ class Column:
     high: float = math.inf
     low_open: bool = False
     empty: bool = False
+    pattern: str = ""
 
     def allowed_text(self) -> str:
         if self.kind == "text":
-            return f"one of {', '.join(self.allowed)}" if self.allowed else "a non-empty text"
+            if self.allowed:
+                return f"one of {', '.join(self.allowed)}"
+            return f"a text matching {self.pattern}" if self.pattern else "a non-empty text"
         what = "an integer" if self.kind == "integer" else "a number"
         if math.isinf(self.low) and math.isinf(self.high):
             rng = " (finite)"
@@ -52,7 +56,12 @@ class Column:
         text = raw.astype(str).str.strip()
         blank = (text == "").to_numpy()
         if self.kind == "text":
-            bad = ~text.isin(self.allowed).to_numpy() if self.allowed else blank
+            if self.allowed:
+                bad = ~text.isin(self.allowed).to_numpy()
+            elif self.pattern:
+                bad = ~text.str.fullmatch(self.pattern).to_numpy(dtype=bool)
+            else:
+                bad = blank
         else:
             x = pd.to_numeric(text, errors="coerce").to_numpy(dtype=float)
             with np.errstate(invalid="ignore"):

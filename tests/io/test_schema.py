@@ -73,3 +73,32 @@ def test_cross_row_problems_name_the_file(responses):
     responses.write_text("\n".join(lines + [lines[1]]) + "\n")  # a duplicated row
     with pytest.raises(ValueError, match=f"^{responses}: duplicate subject"):
         load_responses(responses)
+
+
+@pytest.mark.parametrize("old,new,words", [
+    (None, "", "the file is empty"),
+    ("sha256", "sha", "no column(s) sha256"),
+    (",https://", ",ftp://", "column url: value 'ftp://"),
+])
+def test_external_sources_table_is_checked(tmp_path, old, new, words):
+    from cyclimb.io.external import sources
+
+    path = tmp_path / "external_sources.csv"
+    text = (DATA / "external_sources.csv").read_text()
+    path.write_text(new if old is None else text.replace(old, new, 1))
+    with pytest.raises(io.DataTableError) as info:
+        sources(path)
+    assert str(info.value).startswith(str(path)) and words in str(info.value)
+
+
+def test_a_bad_sha256_cell_is_named(tmp_path):
+    from cyclimb.io.external import sources
+
+    path = tmp_path / "external_sources.csv"
+    lines = (DATA / "external_sources.csv").read_text().splitlines()
+    sha = next(c for c in lines[1].split(",") if len(c) == 64)
+    lines[1] = lines[1].replace(sha, sha[:10])
+    path.write_text("\n".join(lines) + "\n")
+    with pytest.raises(io.DataTableError, match=f"line 2, column sha256: value '{sha[:10]}' "
+                                                r"is not a text matching \[0-9a-f\]\{64\}"):
+        sources(path)
