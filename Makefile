@@ -29,6 +29,12 @@ TEST_STAMP := $(VENV)/.installed-test
 ENV_YML := environment/environment.yml
 BINDER_REQUIREMENTS := binder/requirements.txt
 KERNEL := cyclimb
+# The installer of .venv: uv (a Rust installer from PyPI; it reads the same requirements
+# files and installs the same pins, several times faster than pip: benchmarks/README.md)
+# when it is on PATH, else this uv is bootstrapped into .venv with pip; INSTALLER=pip, or a
+# failed bootstrap, installs with pip.
+INSTALLER ?= uv
+UV_VERSION := 0.13.8
 BENCHMARKS := $(sort $(wildcard benchmarks/*.py))
 
 # Rules' shell commands (papermill, jupytext, ...) must find the venv's tools without
@@ -59,20 +65,37 @@ all: $(STAMP) ## build .venv if needed, then run the whole pipeline (snakemake -
 unlock: $(STAMP) ## remove the lock a killed snakemake left (only if none runs in this folder)
 	@$(UNLOCK_STALE)
 
-venv: $(STAMP) ## only build .venv (requirements.txt, cyclimb editable, kernel "cyclimb")
+venv: $(STAMP) ## only build .venv (requirements.txt with uv or pip, cyclimb editable, kernel "cyclimb")
+
+# `install ARGS` in a recipe: `uv pip install --python .venv/bin/python ARGS` or
+# `.venv/bin/python -m pip install ARGS`, as INSTALLER and the bootstrap decide (above).
+define USE_INSTALLER
+installer=pip; \
+if [ "$(INSTALLER)" = uv ]; then \
+  command -v uv >/dev/null 2>&1 || $(BIN)/python -m pip install -q uv==$(UV_VERSION) \
+    || echo "uv==$(UV_VERSION) could not be installed: installing with pip" >&2; \
+  if command -v uv >/dev/null 2>&1; then installer=uv; fi; \
+fi; \
+if [ $$installer = uv ]; then install() { echo "uv pip install --python $(BIN)/python $$*"; \
+  uv pip install --python $(BIN)/python "$$@"; }; \
+else install() { echo "$(BIN)/python -m pip install $$*"; $(BIN)/python -m pip install "$$@"; }; fi;
+endef
 
 $(STAMP): $(REQUIREMENTS) pyproject.toml
 	@$(CHECK_PYTHON)
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install -r $(REQUIREMENTS)
-	$(BIN)/python -m pip install --no-deps -e .
+	@$(USE_INSTALLER) \
+	install -r $(REQUIREMENTS); \
+	install --no-deps -e .
 	$(BIN)/python -m ipykernel install --sys-prefix --name $(KERNEL) --display-name "Python (cyclimb)"
 	touch $@
 
-# Test-only dependencies (biorbd, and the SLURM executor of requirements-slurm.txt) on top
-# of the lock; redone when one of the files or .venv changes, otherwise a no-op.
+# The test and lint tools (pytest, hypothesis, ruff, import-linter, snakefmt, selenium,
+# biorbd, and the SLURM executor of requirements-slurm.txt) on top of the lock; redone when
+# one of the files or .venv changes, otherwise a no-op.
 $(TEST_STAMP): $(REQUIREMENTS_TEST) $(REQUIREMENTS_SLURM) $(REQUIREMENTS) $(STAMP)
-	$(BIN)/python -m pip install -r $(REQUIREMENTS_TEST)
+	@$(USE_INSTALLER) \
+	install -r $(REQUIREMENTS_TEST)
 	touch $@
 
 test: $(STAMP) $(TEST_STAMP) ## run the tests not marked slow (PYTEST_ARGS= runs all of them)
@@ -94,7 +117,7 @@ dry-run: $(STAMP) ## show what the pipeline would run (snakemake -n)
 	@$(BIN)/python -m cyclimb.app.config_check $(SNAKEMAKE_ARGS)
 	$(SNAKEMAKE) -n -j$(JOBS) $(SNAKEMAKE_ARGS)
 
-lint: $(STAMP) ## ruff, snakemake --lint and snakefmt --check (runs all three, fails if any fails)
+lint: $(STAMP) $(TEST_STAMP) ## ruff, import-linter, snakemake --lint and snakefmt --check (runs all, fails if any fails)
 	status=0; \
 	$(BIN)/ruff check cyclimb tests || status=1; \
 	$(BIN)/lint-imports || status=1; \

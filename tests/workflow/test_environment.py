@@ -8,6 +8,7 @@ These tests catch a lock edited by hand, or a yml left behind after ``make lock`
 
 import importlib.metadata
 import re
+import subprocess
 import tomllib
 from pathlib import Path
 
@@ -143,3 +144,32 @@ def test_make_test_installs_the_slurm_executor_and_the_lock_does_not():
     assert "-r requirements-slurm.txt" in _lines(REQUIREMENTS_TEST)
     assert not any(line.startswith("snakemake-executor-plugin-slurm")
                    for line in _lines(REQUIREMENTS_TXT) + _lines(REQUIREMENTS_IN))
+
+
+TEST_TOOLS = ("pytest", "hypothesis", "ruff", "snakefmt", "selenium", "import-linter")
+
+
+def test_the_pipeline_lock_leaves_the_test_tools_to_make_test(lock):
+    # `make` installs requirements.txt only; `make test` and `make lint` add the tools.
+    test_pins = _pins([line for line in _lines(REQUIREMENTS_TEST) if not line.startswith("-")],
+                      REQUIREMENTS_TEST.name)
+    for tool in TEST_TOOLS:
+        assert tool not in lock, f"{tool} is a test tool: pin it in requirements-test.txt"
+        assert tool in test_pins, f"requirements-test.txt does not pin {tool}"
+        assert not any(canonicalize_name(Requirement(line).name) == tool
+                       for line in _lines(REQUIREMENTS_IN))
+
+
+@pytest.mark.parametrize("installer,expected", [
+    ("uv", "uv pip install --python .venv/bin/python"),
+    ("pip", ".venv/bin/python -m pip install"),
+])
+def test_make_installs_with_uv_and_falls_back_to_pip(installer, expected):
+    # make -n prints the recipes without running them; -B as if .venv were out of date.
+    out = subprocess.run(["make", "-n", "-B", "venv", f"INSTALLER={installer}"], cwd=ROOT,
+                         capture_output=True, text=True, check=True).stdout
+    assert f"installer=pip; if [ \"{installer}\" = uv ]" in out
+    uv = re.search(r"uv==(\S+)", out)
+    assert uv and Version(uv[1])  # a pinned uv is bootstrapped when none is on PATH
+    assert expected in out and "-r environment/requirements.txt" in out
+    assert "install --no-deps -e ." in out
