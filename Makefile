@@ -148,7 +148,7 @@ lock: ## rebuild environment/requirements.txt (and environment.yml, binder/requi
 	  "$$tmp/venv/bin/python" -m pip freeze --exclude-editable; } > "$$tmp/requirements.txt"; \
 	mv "$$tmp/requirements.txt" $(REQUIREMENTS)
 	$(MAKE) --no-print-directory env-yml
-	@echo "updated $(REQUIREMENTS), $(ENV_YML) and $(BINDER_REQUIREMENTS); review with git diff, then make (rebuilds .venv)"
+	@echo "updated $(REQUIREMENTS), $(ENV_YML) and $(BINDER_REQUIREMENTS); review with git diff, then make (rebuilds .venv); $(REQUIREMENTS_TEST) is pinned by hand: make test says if it no longer installs beside the new lock"
 
 # environment.yml and binder/requirements.txt are generated, never edited: every == pin of
 # requirements.txt, under pip: in environment.yml plus the package itself (-e .. is relative
