@@ -27,11 +27,18 @@
   },
 )
 
+// Verdict badges: the colours of the HTML's sphinx-design badges.
+#let badge-fill = (success: rgb("#d7f0dd"), warning: rgb("#fdf0c9"), danger: rgb("#f8d7da"),
+  secondary: luma(228), light: luma(245))
+#let verdict-badge(s) = box(inset: (x: 2pt, y: 1pt), outset: (y: 1pt), radius: 2pt,
+  fill: badge-fill.at(s.color, default: luma(235)), strong(s.badge))
+
 #let spans(xs) = {
   for s in xs {
     if type(s) == str { s }
     else if "typst" in s { eval(s.typst, mode: "math") }
     else if "ref" in s { link(label(s.ref), s.text) }
+    else if "badge" in s { verdict-badge(s) }
     else { s.text }
   }
 }
@@ -79,7 +86,7 @@
   #if b.caption != "" [*#b.caption* \ ]
   #if b.quote != none {
     if b.quote.text != "" [
-      #text(size: 9pt)[Thesis, section #b.quote.section (#b.quote.title), line #b.quote.line: "#b.quote.text"]
+      #text(size: 9pt)[Thesis, section #b.quote.section (#b.quote.title): "#b.quote.text"]
     ] else [
       #text(size: 9pt)[The text of section #b.quote.section does not name this figure.]
     ]
@@ -101,6 +108,11 @@
     par(spans(b.spans))
   } else if b.kind == "list" {
     list(..b.items.map(spans))
+  } else if b.kind == "details" {
+    block(breakable: true, inset: (left: 8pt), stroke: (left: 0.6pt + luma(180)))[
+      #set text(size: 7.5pt)
+      #emph(b.title) #list(..b.items.map(spans))
+    ]
   } else if b.kind == "missing" {
     missing(b.what, [#raw(b.path) does not exist yet; the pipeline makes it
       (`snakemake -j2 report`).])

@@ -6,7 +6,10 @@ draws, with :mod:`cyclimb.figures.report_figures`,
 - ``headline_fig4_36``: Fig 4.36 (average |M| against crank speed) under every model, at
   the saddle height each reaches (`headline_saddle`), with the crank speeds at which
   section 4.5 says the knee and the hip cross the ankle marked (`claimed_crossings`);
-  what it shows is written to ``--conditions`` for the report's caption;
+  what it shows is written to ``--conditions`` for the report's caption: the thesis
+  height (``saddle_pct``) and the height the curves were computed at
+  (``saddle_computed_pct``, the nearest reachable one where the thesis height cannot
+  close the linkage);
 - ``linkage_diagram``: the linkage of section 3.1 at one crank angle (eq. 3.17,
   consistent model, Table 4.1 rider), with the symbols of Fig 3.4.
 
@@ -58,6 +61,18 @@ def headline_saddle(model: str, averages: pd.DataFrame, reach: pd.DataFrame,
     return preferred if preferred in heights else heights[-1]
 
 
+def computed_saddle(rows: pd.DataFrame, thesis_pct: float) -> float:
+    """The saddle height [%] ``rows`` were computed at: ``saddle_computed_pct`` (one value)
+    where the sweep substituted the nearest reachable height, else ``thesis_pct``."""
+    if "saddle_computed_pct" not in rows or rows.empty:
+        return thesis_pct
+    values = sorted(set(rows["saddle_computed_pct"].astype(float)))
+    if len(values) != 1:
+        raise ValueError(f"saddle_pct={thesis_pct:g}: rows computed at {values}, expected one "
+                         "height")
+    return values[0]
+
+
 def run(args) -> None:
     """The report's headline figure (Fig 4.36, every model) and the linkage diagram."""
     import matplotlib
@@ -73,18 +88,21 @@ def run(args) -> None:
     plt.style.use("cyclimb.figures.paper")
     claimed = claimed_crossings(pd.read_csv(args.claims, dtype=str, keep_default_na=False))
     reach_table = pd.read_csv(args.reach)
-    rows, saddle, conditions = {}, {}, []
+    rows, saddle, computed, conditions = {}, {}, {}, []
     for path in args.averages:
         df = pd.read_csv(path)
         model = str(df["model"].iloc[0])
         base = df[np.isclose(df["accel_m_s2"], 0.0) & np.isclose(df["friction_coeff"], 0.0)]
         saddle[model] = headline_saddle(model, base, reach_table, args.saddle)
         rows[model] = base[np.isclose(base["saddle_pct"], saddle[model])]
-        conditions += [{"model": model, "saddle_pct": saddle[model], "accel_m_s2": 0.0,
+        computed[model] = computed_saddle(rows[model], saddle[model])
+        conditions += [{"model": model, "saddle_pct": saddle[model],
+                        "saddle_computed_pct": computed[model], "accel_m_s2": 0.0,
                         "joint": j, "claimed_rpm": r} for j, r in claimed.items()]
     fig, axes = plt.subplots(1, len(rows), figsize=(FULL_WIDTH_IN, 2.8), sharey=True,
                              layout="constrained")
-    report_figures.plot_headline(np.atleast_1d(axes), rows, claimed=claimed, saddle=saddle)
+    report_figures.plot_headline(np.atleast_1d(axes), rows, claimed=claimed, saddle=saddle,
+                                 computed=computed)
     out = args.out_dir
     save_figure(fig, "headline_fig4_36", out, registered=False, formats=args.formats)
     plt.close(fig)

@@ -12,16 +12,29 @@ solves anything (``cyclimb.app.pipeline report-figures`` computes the inputs).
 
 from __future__ import annotations
 
+import textwrap
+
 import numpy as np
 import pandas as pd
 
 from .style import legend_outside, model_name
 
+
+def saddle_words(thesis_pct: float, computed_pct: float | None = None) -> str:
+    """The height a curve was computed at, in words: ``"saddle 75 %"``, or where the
+    thesis height could not close the linkage ``"saddle 99.4 %, the nearest the linkage
+    reaches to 100 %"``."""
+    if computed_pct is None or np.isclose(computed_pct, thesis_pct):
+        return f"saddle {thesis_pct:g} %"
+    return (f"saddle {computed_pct:g} %, the nearest the linkage reaches to "
+            f"{thesis_pct:g} %")
+
+
 JOINT_COLOR = {"ankle": "C0", "knee": "C1", "hip": "C2"}
 
 
 def plot_headline(axes, averages: dict[str, pd.DataFrame], *, claimed: dict[str, float],
-                  saddle: dict[str, float]):
+                  saddle: dict[str, float], computed: dict[str, float] | None = None):
     """Average |M| of each joint against crank speed, one panel per model.
 
     Parameters
@@ -34,8 +47,12 @@ def plot_headline(axes, averages: dict[str, pd.DataFrame], *, claimed: dict[str,
         Joint -> the crank speed [rpm] at which the thesis says it crosses the ankle
         (from the claims ledger, ``data/claims.csv`` C4.5-02, C4.5-03).
     saddle : dict of str to float
-        Model -> the saddle height [%] of its rows, for the panel title.
+        Model -> the thesis saddle height [%] of its rows.
+    computed : dict of str to float, optional
+        Model -> the height [%] its rows were computed at (``saddle_computed_pct``); the
+        panel title names it (`saddle_words`). Default: the thesis height.
     """
+    computed = computed or {}
     for ax, (model, rows) in zip(axes, averages.items(), strict=True):
         rows = rows.sort_values("cadence_rpm")
         for joint, color in JOINT_COLOR.items():
@@ -44,8 +61,9 @@ def plot_headline(axes, averages: dict[str, pd.DataFrame], *, claimed: dict[str,
         for joint, rpm in claimed.items():
             ax.axvline(rpm, color=JOINT_COLOR.get(joint, "0.3"), ls=":", lw=1.0,
                        label=f"thesis: {joint} crosses ankle at {rpm:g} rpm")
-        ax.set_title(f"{model_name(model).capitalize()}, saddle {saddle[model]:g} %",
-                     fontsize="medium")
+        words = saddle_words(saddle[model], computed.get(model))
+        ax.set_title(textwrap.fill(f"{model_name(model).capitalize()}, {words}", width=28),
+                     fontsize="small")
         ax.set_xlabel("Crank speed [rpm]")
     axes[0].set_ylabel("Average |joint moment| [N m]")
     legend_outside(axes[-1], title="Fig 4.36, 0 m/s$^2$", fontsize="small",

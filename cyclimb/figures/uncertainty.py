@@ -51,8 +51,21 @@ def plot_claim_probabilities(ax, claims: pd.DataFrame):
         y = np.arange(len(names)) + (k - (len(models) - 1) / 2) * h
         p = t["probability"].to_numpy(float)
         err = np.vstack([p - t["ci_low"].to_numpy(float), t["ci_high"].to_numpy(float) - p])
-        ax.barh(y, np.nan_to_num(p), height=h, xerr=np.nan_to_num(err), label=model_name(m),
-                capsize=1.5)
+        bars = ax.barh(y, np.nan_to_num(p), height=h, xerr=np.nan_to_num(err),
+                       label=model_name(m), capsize=1.5)
+        # each bar's value at its end, so that a probability of 0 reads "0", not nothing
+        color = bars.patches[0].get_facecolor() if bars.patches else "k"
+        high = t["ci_high"].to_numpy(float)
+        for yi, pi, hi in zip(y, p, high, strict=True):
+            if np.isnan(pi):
+                ax.text(0.015, yi, "undefined", va="center", ha="left", fontsize=5.5)
+                continue
+            ax.plot([pi], [yi], marker="|", ms=5, mew=1.2, color=color, clip_on=False)
+            if hi < 0.88:  # beside the interval's end
+                ax.text(hi + 0.015, yi, f"{pi:.2g}", va="center", ha="left", fontsize=5.5)
+            else:  # inside the bar's end
+                ax.text(pi - 0.03, yi, f"{pi:.2g}", va="center", ha="right", fontsize=5.5,
+                        color="white")
     ax.set_yticks(np.arange(len(names)), [words(n) for n in names], fontsize=6)
     ax.invert_yaxis()
     ax.set_xlim(0, 1)
@@ -71,13 +84,30 @@ def plot_distribution(ax, values, *, reference=None, label="", bins=40):
     return ax
 
 
+#: A total-order index whose interval stays below this is shown in one "others" bar.
+NEGLIGIBLE_ST = 0.02
+
+
 def plot_sobol(ax, table: pd.DataFrame, *, output: str):
-    """Total (ST) and first-order (S1) indices of one output with their intervals."""
-    t = table[table["output"] == output]
+    """Total (ST) and first-order (S1) indices of one output with their intervals.
+
+    Inputs are ordered by ST, largest first; those whose ST interval stays below
+    `NEGLIGIBLE_ST` share one bar at the largest of their values ("n others"), so the
+    inputs that matter are labelled large enough to read (every index is in the table)."""
+    t = table[table["output"] == output].sort_values("ST", ascending=False, kind="stable")
+    small = (t["ST"] + t["ST_conf"].abs()) < NEGLIGIBLE_ST
+    shown, rest = t[~small], t[small]
+    labels = [words(i, INPUT_LABEL) for i in shown["input"]]
+    if len(rest):
+        rest_row = pd.DataFrame([{"ST": rest["ST"].max(), "ST_conf": 0.0,
+                                  "S1": rest["S1"].max(), "S1_conf": 0.0}])
+        shown = pd.concat([shown, rest_row], ignore_index=True)
+        labels.append(f"{len(rest)} others (each < {NEGLIGIBLE_ST:g})")
+    t = shown
     x = np.arange(len(t))
     ax.bar(x - 0.2, t["ST"], width=0.4, yerr=t["ST_conf"], label="total order (ST)", capsize=1.5)
     ax.bar(x + 0.2, t["S1"], width=0.4, yerr=t["S1_conf"], label="first order (S1)", capsize=1.5)
-    ax.set_xticks(x, [words(i, INPUT_LABEL) for i in t["input"]], rotation=90, fontsize=5)
+    ax.set_xticks(x, labels, rotation=35, ha="right", rotation_mode="anchor", fontsize=6.5)
     ax.set_ylim(-0.1, 1.1)
     ax.set_ylabel("Sobol index")
     ax.set_title(words(output, OUTPUT_LABEL), fontsize=7)

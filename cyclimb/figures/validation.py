@@ -163,6 +163,8 @@ def draw_validation_figure(ax: Axes, spec: FigureSpec, profiles: pd.DataFrame | 
             if pending is None:
                 pending = pd.read_csv(reference.reference_dir() / "pending.csv", dtype=str)
             pending_panel(ax, _pending_text(spec.figure, pending))
+            if len(ax.figure.axes) == 1:  # a figure of its own: as wide as a model panel
+                ax.set_position((0.0, 0.0, 1.0, 1.0))
             return ax, "reference_pending"
         plot_reference_curves(ax, curves)
         legend_outside(ax, title="published", fontsize="x-small", title_fontsize="x-small")

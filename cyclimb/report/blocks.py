@@ -8,6 +8,7 @@ Block kinds::
 
     {"kind": "heading", "text", "label"}          a section (level 2) with a link target
     {"kind": "para", "spans": [span, ...]}         span: str | {"ref", "text"} | {"math"}
+                                                   | {"badge": verdict, "color"}
     {"kind": "list", "items": [[span, ...], ...]}
     {"kind": "missing", "what", "path"}            an input that was not built
     {"kind": "table", "title", "label", "source", "csv", "columns", "rows", "total",
@@ -15,6 +16,7 @@ Block kinds::
     {"kind": "figure", "label", "title", "caption", "quote", "claims", "note", "panels"}
     {"kind": "math", "equation", "latex", "typst", "label"}
     {"kind": "code", "language", "text"}
+    {"kind": "details", "title", "items": [[span, ...], ...]}   collapsed in the HTML
 
 A figure's ``panels`` are ``{"model", "file", "status"}`` with ``file`` relative to the
 checkout (None when the image was not drawn). A table holds at most `MAX_ROWS` rows on
@@ -128,6 +130,17 @@ def config_source_names(files) -> list[str]:
     """A build's config sources in words, in merge order (``"--config"``: the command line)."""
     return ["values given with --config on the command line" if f == "--config" else str(f)
             for f in files]
+
+
+def badge(text: str, color: str) -> dict:
+    """A verdict badge (``color``: a sphinx-design colour: success, warning, danger, ...)."""
+    return {"badge": text, "color": color}
+
+
+def details(title: str, items) -> dict:
+    """Detail behind a row: collapsed under ``title`` in the HTML, small type in the PDF."""
+    return {"kind": "details", "title": title,
+            "items": [list(i) if isinstance(i, (list, tuple)) else [i] for i in items]}
 
 
 def math_span(latex: str) -> dict:

@@ -21,7 +21,7 @@ from pathlib import Path
 from cyclimb.report import colophon as colophon_mod
 from cyclimb.report import render as render
 
-from . import verdicts
+from . import labels, verdicts
 from .blocks import Context, bullets, config_source_names, heading, page, para, table
 from .pages_claims import claims_page
 from .pages_figures import family_pages, figure_blocks, figure_table
@@ -93,23 +93,57 @@ ALWAYS_LABELS = ("colophon",)
 def unlink_missing(pages: list[dict]) -> None:
     """A link to a page or anchor this report does not have becomes plain text (a figure
     family the pipeline has not drawn, say), so the book never links to nothing."""
-    labels = set(_labels(pages)) | set(ALWAYS_LABELS)
+    known = set(_labels(pages)) | set(ALWAYS_LABELS)
 
     def fix(spans):
-        return [s["text"] if isinstance(s, dict) and "ref" in s and s["ref"] not in labels
+        return [s["text"] if isinstance(s, dict) and "ref" in s and s["ref"] not in known
                 else s for s in spans]
 
     for p in pages:
         for b in p["blocks"]:
             if b["kind"] == "para":
                 b["spans"] = fix(b["spans"])
-            elif b["kind"] == "list":
+            elif b["kind"] in ("list", "details"):
                 b["items"] = [fix(i) for i in b["items"]]
             elif b["kind"] == "figure":
                 b["claims"] = [fix(c) for c in b["claims"]]
             elif b["kind"] == "table":
                 b["rows"] = [[fix(c) if isinstance(c, list) else c for c in r]
                              for r in b["rows"]]
+
+
+def in_words(pages: list[dict]) -> None:
+    """Every text a reader meets names the model's options in words
+    (`cyclimb.model.labels.plain`: ``saddle_definition=hip_to_pedal`` -> "hip to pedal
+    surface"): paragraphs, lists, details, headings, table cells, figure captions, notes and
+    claims. Code blocks and the paths of missing inputs keep their names."""
+    def fix(spans):
+        return [labels.plain(s) if isinstance(s, str) else s for s in spans]
+
+    def cell(c):
+        return fix(c) if isinstance(c, list) else labels.plain(c)
+
+    for p in pages:
+        for b in p["blocks"]:
+            kind = b["kind"]
+            if kind == "para":
+                b["spans"] = fix(b["spans"])
+            elif kind in ("list", "details"):
+                b["items"] = [fix(i) for i in b["items"]]
+                if kind == "details":
+                    b["title"] = labels.plain(b["title"])
+            elif kind == "heading":
+                b["text"] = labels.plain(b["text"])
+            elif kind == "table":
+                b["title"] = labels.plain(b["title"])
+                b["columns"] = [labels.plain(c) for c in b["columns"]]
+                b["rows"] = [[cell(c) for c in r] for r in b["rows"]]
+            elif kind == "figure":
+                for key in ("title", "caption", "note"):
+                    b[key] = labels.plain(b[key] or "")
+                b["claims"] = [fix(c) for c in b["claims"]]
+                b["panels"] = [{**q, "status": labels.plain(q["status"])}
+                               if q.get("file") else q for q in b["panels"]]
 
 
 def collect(root: str | os.PathLike, *, config: Mapping | None = None,
@@ -150,6 +184,7 @@ def collect(root: str | os.PathLike, *, config: Mapping | None = None,
                               bullets([f"{what}: {path}" for what, path in seen])]
     pages = [summary, *body]
     unlink_missing(pages)
+    in_words(pages)
     return pages, ctx
 
 

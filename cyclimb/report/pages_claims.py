@@ -11,7 +11,7 @@ from __future__ import annotations
 import pandas as pd
 
 from . import verdicts as vd
-from .blocks import Context, heading, page, para, ref, slug, table
+from .blocks import Context, details, heading, page, para, ref, slug, table
 
 
 def _section_key(group: str):
@@ -22,13 +22,30 @@ def _section_key(group: str):
     return (major, minor, 1)
 
 
-def verdict_cell(row, model: str) -> str:
-    text = row[f"{model}_verdict"]
-    if row[f"{model}_value"]:
-        text += f": {row[f'{model}_value']}"
+def quoted(text: str) -> str:
+    """The thesis's words in quotation marks (kept as printed, lower case included)."""
+    return f"\u201c{str(text).strip()}\u201d"
+
+
+def verdict_cell(row, model: str) -> list:
+    """A verdict badge and the model's value in one phrase."""
+    verdict = row[f"{model}_verdict"]
+    cell: list = [vd.badge_span(verdict)]
+    if row[f"{model}_short"]:
+        cell.append(f" {row[f'{model}_short']}")
     if row[f"{model}_other"]:
-        text += f" (other readings: {row[f'{model}_other']})"
-    return text
+        cell.append(f"; {row[f'{model}_other']}")
+    return cell
+
+
+def detail_block(row, models) -> dict | None:
+    """Everything behind a row's verdicts: each measure, the height computed, the other
+    readings that change the verdict."""
+    items = [f"{m.capitalize()} model: {line}" for m in models
+             for line in row[f"{m}_detail"]]
+    if not items:
+        return None
+    return details(f"{row['id']}: the detail behind the verdicts", items)
 
 
 def claims_page(ctx: Context, registered: set[str], pages: set[str]) -> dict:
@@ -40,16 +57,17 @@ def claims_page(ctx: Context, registered: set[str], pages: set[str]) -> dict:
     claims, models = got
     n = len(claims)
     counts = vd.counts(claims, models)
-    saddle = vd.default_saddle(ctx, models)
+    saddle = vd.saddle_text(ctx, models)
     blocks = [para(
-        f"The thesis makes {n} claims in chapters 4 and 5 that the ledger lists; each was "
-        "given a test, written down before anything was computed, and held to each model. ",
-        *[s for m in models for s in (
-            f"Under the {m} model (default reading {saddle[m]:g} % saddle height): "
-            + vd.count_sentence(counts, m) + ". ")],
-        "The verdict words are defined on the ", ref("sec-glossary", "first page"), ". "
-        "Each row links to the figure or page that decides it; the full results, one row "
-        "per claim, model and reading, are in the linked CSV.")]
+        f"The thesis makes {n} claims in chapters 4 and 5. Each was given a test, written "
+        "down before anything was computed, and held to both models. ",
+        *[f"Under the {m} model (saddle height {saddle[m]}, where the thesis states "
+          "none): " + vd.count_sentence(counts, m) + ". " for m in models],
+        "Each row gives the claim in the thesis's words, the value the thesis gives, and "
+        "each model's verdict with its value; the detail behind a row (every measure, and "
+        "the other readings that change its verdict) opens under the table, one line per "
+        "claim. The verdict "
+        "words are defined on the ", ref("sec-glossary", "first page"), ".")]
     if not ctx.exists("results/claims/claims_results.csv"):
         blocks.append(ctx.missing_block("Claims results", "results/claims/claims_results.csv"))
     groups = sorted(claims["group"].unique(), key=_section_key)
@@ -57,15 +75,19 @@ def claims_page(ctx: Context, registered: set[str], pages: set[str]) -> dict:
         rows = claims[claims["group"] == g]
         blocks.append(heading(f"Section {g}" if not g.startswith("Table") else g,
                               f"sec-claims-{slug(g)}"))
-        cells = []
+        cells, more = [], []
         for _, r in rows.iterrows():
             link = vd.decided_by(r, registered, pages)
-            cells.append({"Claim": r["id"], "Thesis says": r["claim"],
-                          "Thesis value": r["thesis_value"],
-                          **{m.capitalize(): verdict_cell(r, m) for m in models},
-                          "Decided by": [ref(*link)] if link else "this page"})
+            cells.append({"Claim": [r["id"]] + ([", ", ref(*link)] if link else []),
+                          "The thesis says": quoted(r["claim"]),
+                          "Thesis value": r["thesis_value"] or "\u2014",
+                          **{f"{m.capitalize()} model": verdict_cell(r, m) for m in models}})
+            d = detail_block(r, models)
+            if d:
+                more.append(d)
         blocks.append(table(ctx, pd.DataFrame(cells), f"Claims of {g.lower()}",
                             label=f"tab-claims-{slug(g)}",
                             source="results/claims/claims_results.csv",
-                            widths=[1.1, 3.2, 1.2, *[2.4] * len(models), 1.1]))
+                            widths=[1, 3, 1.1, *[2] * len(models)]))
+        blocks += more
     return page("claims", "Claims ledger", blocks)

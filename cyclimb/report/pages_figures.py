@@ -10,6 +10,8 @@ identical axes. Each page opens with what was found for its claims.
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pandas as pd
 
@@ -125,6 +127,13 @@ def spread_note(ctx: Context, rows: pd.DataFrame) -> str:
             "large. The plotted averages span " + "; ".join(parts) + ".")
 
 
+def compendium_title(fid: str) -> str:
+    """``"fig8_01"`` -> ``"Figure 8.1 (compendium)"``: a figure the thesis does not have."""
+    m = re.fullmatch(r"fig(\d+)_(\d+)([a-z]?)", fid)
+    return f"Figure {m.group(1)}.{int(m.group(2))}{m.group(3)} (compendium)" if m else \
+        f"Compendium figure {fid.replace('_', ' ')}"
+
+
 def figure_blocks(ctx: Context, df: pd.DataFrame, claims, models) -> list[dict]:
     """One figure block per figure id: the overlay if drawn, else every model's panel."""
     quotes = ctx.csv("data/thesis_quotes.csv", dtype=str)
@@ -153,7 +162,7 @@ def figure_blocks(ctx: Context, df: pd.DataFrame, claims, models) -> list[dict]:
         number = first.thesis_number
         blocks.append({
             "kind": "figure", "label": vd.figure_label(fid),
-            "title": f"Figure {number}" if number else f"Compendium figure {fid}",
+            "title": f"Figure {number}" if number else compendium_title(fid),
             "caption": first.caption, "quote": _quote(quotes, fid),
             "claims": _claims_of(claims, number, models),
             "note": " ".join(n for n in notes if n), "panels": panels})

@@ -15,6 +15,7 @@ import re
 import numpy as np
 import pandas as pd
 
+from . import labels
 from . import verdicts as vd
 from .blocks import (
     Context,
@@ -39,26 +40,34 @@ def _verdicts_of(claims: pd.DataFrame, ids, models) -> dict[str, dict[str, str]]
 
 
 def _either(verdicts: dict[str, dict[str, str]], models) -> str:
-    """How the claims fare per model: 'do not reproduce under either model', or per model
-    the verdicts they get ('printed model: partly; consistent model: cannot be tested
-    here')."""
-    per = {m: list(dict.fromkeys(v[m] for v in verdicts.values())) for m in models}
-    if all(p == ["does not"] for p in per.values()):
+    """How the claims fare: 'do not reproduce under either model', 'reproduce under both
+    models', else 'get different verdicts under the two models'."""
+    per = {m: set(v[m] for v in verdicts.values()) for m in models}
+    if all(p == {"does not"} for p in per.values()):
         return "do not reproduce under either model"
-    if all(p == ["reproduces"] for p in per.values()):
+    if all(p == {"reproduces"} for p in per.values()):
         return "reproduce under both models"
-    return "; ".join(f"{m} model: {' / '.join(p)}" for m, p in per.items())
+    return "get different verdicts under the two models"
 
 
 def _verdict_list(verdicts, claims, models) -> str:
+    """``C4.7-10, “knee least at 72 %”: printed model partly, consistent model
+    reproduces. C4.7-11, ...``"""
     text = claims.set_index("id")["claim"]
-    return "; ".join(f"{i} (\u201c{text[i]}\u201d): " + ", ".join(f"{m} {v[m]}" for m in models)
-                     for i, v in verdicts.items())
+    return " ".join(f"{i}, \u201c{text[i]}\u201d: "
+                    + ", ".join(f"{m} model {v[m]}" for m in models) + "."
+                    for i, v in verdicts.items())
+
+
+def _range(text: str) -> tuple[float, float] | None:
+    m = re.search(r"([\d.]+)-([\d.]+) %", str(text))
+    return (float(m.group(1)), float(m.group(2))) if m else None
 
 
 def reach_finding(ctx: Context) -> list | None:
-    """Which saddle heights each model's linkage closes at, per saddle-height definition
-    (rows ``is_default``), the model's default reading (``model_default``) first."""
+    """Which saddle heights each model's linkage closes at: its default reading in a
+    sentence (``model_default``), the other saddle-height definitions (rows
+    ``is_default``: each definition with the other options at their defaults) after it."""
     reach = ctx.csv("results/sweeps/reach.csv")
     if reach is None:
         return None
@@ -66,29 +75,39 @@ def reach_finding(ctx: Context) -> list | None:
     rows = reach[reach["is_default"].astype(str) == "True"].copy()
     rows["first"] = (rows["model_default"].astype(str) != "True") if "model_default" in rows \
         else False
-    parts = []
+    sentences = []
     for model, g in rows.groupby("model", sort=False):
-        texts = []
-        for r in g.sort_values("first", kind="stable").itertuples():
-            ivs = [tuple(map(float, m))
-                   for m in re.findall(r"([\d.]+)-([\d.]+) %", str(r.reachable))]
-            out = [p for p in swept if not any(lo <= p <= hi for lo, hi in ivs)]
-            tag = " (its default reading)" if not r.first and "model_default" in rows else ""
-            texts.append(f"{r.reachable} under the {r.saddle_definition} definition{tag}"
-                         + (f", so the thesis's {', '.join(f'{p:g}' for p in out)} % cannot "
-                            "be reached" if out else ", every height the thesis sweeps"))
-        parts.append(f"the {model} model closes the linkage of Table 4.1 for "
-                     + "; ".join(texts))
-    return ["Saddle heights: " + "; ".join(parts) + ". ", ref("sec-reach", "Reachable heights.")]
+        g = g.sort_values("first", kind="stable")
+        lead, *rest = list(g.itertuples())
+        ivs = [tuple(map(float, m))
+               for m in re.findall(r"([\d.]+)-([\d.]+) %", str(lead.reachable))]
+        out = [p for p in swept if not any(lo <= p <= hi for lo, hi in ivs)]
+        rng = _range(lead.reachable)
+        span = f"from {rng[0]:g} % to {rng[1]:g} %" if rng else str(lead.reachable)
+        text = (f"Read as the {labels.value_words('saddle_definition', lead.saddle_definition)}"
+                + (" (its default reading)" if "model_default" in rows else "")
+                + f", the {model} model closes the linkage of Table 4.1 {span} of the "
+                "lower-limb length"
+                + (f", so the thesis's {', '.join(f'{p:g}' for p in out)} % cannot be reached"
+                   if out else ", every height the thesis sweeps") + ".")
+        others = [f"{_range(r.reachable)[1]:g} % as the "
+                  f"{labels.short_words('saddle_definition', r.saddle_definition)}"
+                  for r in rest if _range(r.reachable)]
+        if others:
+            text += " It closes up to " + " or ".join(others) + "."
+        sentences.append(text)
+    return ["Saddle heights. " + " ".join(sentences) + " ",
+            ref("sec-reach", "Reachable heights.")]
 
 
 def optimum_finding(ctx: Context, claims, models) -> list | None:
     v = _verdicts_of(claims, OPTIMUM_CLAIMS, models)
     if not v:
         return None
-    spans = [f"Optimum crank speed (section 4.5, Fig 4.36): the thesis's crossings "
-             f"{_either(v, models)}. {_verdict_list(v, claims, models)}. "]
+    spans = [f"Optimum crank speed (section 4.5, Fig 4.36). The claimed crossings of the "
+             f"ankle by the knee and the hip ({', '.join(v)}) {_either(v, models)}. "]
     cond = ctx.csv("results/report/headline_conditions.csv")
+    words = vd.saddle_text(ctx, models)
     if cond is not None:
         above = []
         for row in cond.drop_duplicates("model").itertuples():
@@ -101,12 +120,15 @@ def optimum_finding(ctx: Context, claims, models) -> list | None:
             if sel.empty:
                 continue
             lo, hi = sel["cadence_rpm"].min(), sel["cadence_rpm"].max()
-            for j in ("knee", "hip"):
-                if (sel[f"{j}_mean_abs_Nm"] > sel["ankle_mean_abs_Nm"]).all():
-                    above.append(f"{row.model}: {j} above the ankle at every speed "
-                                 f"{lo:g}-{hi:g} rpm ({row.saddle_pct:g} %)")
+            joints = [j for j in ("knee", "hip")
+                      if (sel[f"{j}_mean_abs_Nm"] > sel["ankle_mean_abs_Nm"]).all()]
+            if joints:
+                above.append(f"under the {row.model} model (saddle height "
+                             f"{words.get(row.model, f'{row.saddle_pct:g} %')}) the "
+                             + " and the ".join(joints) + " lie above the ankle at every "
+                             f"speed from {lo:g} to {hi:g} rpm")
         if above:
-            spans.append("In the sweep tables: " + "; ".join(above) + ". ")
+            spans.append("In the sweep tables, " + "; ".join(above) + ". ")
     spans.append(ref("fig-headline", "Headline figure."))
     return spans
 
@@ -115,18 +137,28 @@ def saddle_finding(claims, models) -> list | None:
     v = _verdicts_of(claims, SADDLE_CLAIMS, models)
     if not v:
         return None
-    return [f"Saddle-height recommendations (section 4.7, conclusions 5.3), the knee optima: "
-            f"{_either(v, models)}. {_verdict_list(v, claims, models)}. ",
+    return [f"Saddle-height recommendations (section 4.7, conclusions 5.3). The knee optima "
+            f"{_either(v, models)}. {_verdict_list(v, claims, models)} ",
             ref("figures-saddle", "Saddle-height figures.")]
 
 
 def balance_finding(ctx: Context) -> list | None:
+    """The power-balance erratum (E-BAL) in two sentences: the printed moments' residual
+    and the consistent model's, read from the ledger's text (all of it where the numbers
+    cannot be found there)."""
     errata = ctx.csv("data/errata.csv", dtype=str)
     if errata is None or "E-BAL" not in set(errata["id"]):
         return None
     row = errata.set_index("id").loc["E-BAL"]
-    return [f"The printed moments (eqs {row['equations']}) fail the power balance of the "
-            f"linkage they describe. {row['problem']} ",
+    problem = str(row["problem"])
+    printed = re.search(r"residual of ([\d.]+) times the peak pedal power", problem)
+    consistent = re.search(r"consistent model's residual is ([\d.eE+-]+)", problem)
+    detail = (f" Their residual is {printed.group(1)} times the peak pedal power; the "
+              f"consistent model's is {consistent.group(1)}, the error of the finite "
+              "differences. " if printed and consistent
+              else f" {problem[:1].upper()}{problem[1:]} ")
+    return [f"Power balance. The printed moments (eqs {row['equations']}) fail the power "
+            "balance of the linkage they describe." + detail,
             ref("sec-errata", "Errata ledger, E-BAL.")]
 
 
@@ -137,8 +169,9 @@ def subjects_finding(ctx: Context) -> list | None:
     m = re.search(r"This can support: (.*?)\. It cannot support", text, re.S)
     if not m:
         return None
-    return [f"Subject ratings (Tables 3.1-3.6): they can support {m.group(1).strip()}; "
-            "little else (sample of ten, undefined scale). ", ref("statistics", "Statistics.")]
+    return [f"Subject ratings (Tables 3.1-3.6). They can support {m.group(1).strip()}, and "
+            "little else: ten subjects, on a rating scale the thesis never defines. ",
+            ref("statistics", "Statistics.")]
 
 
 def headline_figure(ctx: Context) -> dict:
@@ -146,11 +179,12 @@ def headline_figure(ctx: Context) -> dict:
     where = ""
     if cond is not None:
         firsts = cond.drop_duplicates("model")
-        where = "; ".join(f"{r.model} model at {r.saddle_pct:g} % saddle height"
+        words = vd.saddle_text(ctx, list(firsts["model"]))
+        where = "; ".join(f"the {r.model} model at saddle height {words[r.model]}"
                           for r in firsts.itertuples())
         claimed = ", ".join(f"{r.joint} at {r.claimed_rpm:g} rpm"
                             for r in cond.drop_duplicates("joint").itertuples())
-        where = (f" ({where}, {cond['accel_m_s2'].iloc[0]:g} m/s^2). Dotted lines: where "
+        where = (f", at {cond['accel_m_s2'].iloc[0]:g} m/s^2: {where}. Dotted lines: where "
                  f"section 4.5 says each joint crosses the ankle ({claimed}).")
     return image_figure(
         "fig-headline", "Headline: Fig 4.36 under both models",
@@ -246,13 +280,14 @@ def summary_page(ctx: Context) -> dict:
         blocks.append(heading("Headline findings", "sec-findings"))
         blocks.append(bullets(findings))
     if claims is not None:
-        saddle = vd.default_saddle(ctx, models)
+        saddle = vd.saddle_text(ctx, models)
         blocks.append(heading("Verdicts per model", "sec-summary-claims"))
         blocks.append(para(
-            "Claims per verdict under each model's default reading ("
-            + ", ".join(f"{m}: {saddle[m]:g} % saddle height" for m in models)
-            + ", where the thesis states none). Claims that are not diagnostic or cannot "
-            "be tested here are counted apart: they are no test of the model. ",
+            "Claims per verdict under each model's default reading, where the thesis "
+            "states no saddle height: "
+            + "; ".join(f"{m} model at {saddle[m]}" for m in models) + ". Claims that are "
+            "not diagnostic or cannot be tested here are counted apart: they are no test of "
+            "the model. ",
             ref("claims", "Every claim, by section.")))
         counts = vd.counts(claims, models).rename(columns=str.capitalize)
         blocks.append(table(ctx, counts, "Claims per verdict", label="tab-claim-counts",

@@ -9,6 +9,7 @@ Equations come from ``data/thesis_equations.csv`` (extracted verbatim from the t
 
 from __future__ import annotations
 
+from . import labels
 from .blocks import (
     Context,
     heading,
@@ -51,8 +52,7 @@ def equation_blocks(ctx: Context) -> list[dict]:
     blocks = []
     for row in eqs.itertuples():
         ids = errata.get(row.equation) or errata.get(row.equation.rstrip("ab"), "")
-        role = f"Eq. ({row.equation}), thesis line {row.line}: " \
-            f"{symbols(ROLE.get(row.equation, ''))}."
+        role = f"Eq. ({row.equation}): {symbols(ROLE.get(row.equation, ''))}."
         blocks.append(para(role, " Errata: ", ref("sec-errata", ids.replace(";", ", ")), ".")
                       if ids else para(role, " No erratum."))
         blocks.append({"kind": "math", "equation": row.equation, "latex": row.latex,
@@ -93,7 +93,12 @@ def reach_table(ctx: Context) -> dict:
     cols = [c for c in ("model", "saddle_definition", "foot_reference", "knee_branch",
                         "quadratic_constant", "is_default", "reachable") if c in reach]
     t = reach[cols].copy()
-    t.columns = [c.replace("_", " ").replace("is default", "default options") for c in cols]
+    for c in cols:
+        if c in labels.VALUE_WORDS:
+            t[c] = [labels.short_words(c, v) if v else "\u2014" for v in t[c]]
+    t.columns = [labels.OPTION_WORDS.get(c, c).capitalize() if c in labels.OPTION_WORDS else
+                 {"is_default": "Other options at their defaults",
+                  "reachable": "Reachable"}.get(c, c.capitalize()) for c in cols]
     return table(ctx, t, "Reachable saddle heights [% of lower-limb length]", label="tab-reach",
                  source="results/sweeps/reach.csv")
 
@@ -105,8 +110,18 @@ def default_rule_tables(ctx: Context) -> list[dict]:
                               ("results/sweeps/defaults.csv", "Each model's defaults and why",
                                "tab-defaults")):
         df = ctx.csv(rel, dtype=str)
-        out.append(table(ctx, None if df is None else df.fillna(""), title, label=label,
-                         source=rel))
+        if df is not None:
+            df = df.fillna("")
+            if {"option", "value"} <= set(df.columns):
+                df["value"] = [labels.short_words(o, v) if o in labels.VALUE_WORDS
+                               and v in labels.VALUE_WORDS[o] else v
+                               for o, v in zip(df["option"], df["value"], strict=True)]
+                df["option"] = [labels.OPTION_WORDS.get(o, o) for o in df["option"]]
+            for c in df.columns:  # the rule by its name on this page, the thesis by section
+                df[c] = df[c].str.replace("DEFAULT_RULE step", "rule step", regex=False) \
+                    .str.replace(r"\s*\(thesis\.md line \d+\)", "", regex=True)
+            df.columns = [str(c).capitalize() for c in df.columns]
+        out.append(table(ctx, df, title, label=label, source=rel))
     return out
 
 

@@ -3,8 +3,10 @@
 typst warns about some layout problems but not about text that runs out of a table cell
 into its neighbour, or off the page. `overprinted` reads every glyph's box with
 pdfplumber (pdfminer) and reports, per page, glyphs whose boxes overlap another glyph's
-(two texts printed over each other) and glyphs outside the page. Figures embedded as
-images carry no text, so only the report's own text is checked.
+(two texts printed over each other) and glyphs outside the page. `past_text_block`
+reports tables (their rules and cell text) and any other text wider than the text block
+of ``report/report.typ`` (the page less its side margins, `MARGIN_X_PT`). Figures
+embedded as images carry no text, so only the report's own text is checked.
 """
 
 from __future__ import annotations
@@ -13,13 +15,16 @@ import os
 from collections import defaultdict
 from dataclasses import dataclass
 
-__all__ = ["Problem", "overprinted", "page_count"]
+__all__ = ["MARGIN_X_PT", "Problem", "overprinted", "page_count", "past_text_block"]
 
 # Two glyphs overprint when their centres are closer than this share of the narrower
 # (horizontally) and the shorter (vertically) glyph [1]: a kerned pair (".”") or a
 # subscript sits beside its neighbour, a text set over another lands on it.
 CENTRE = 0.4
 CELL_PT = 12.0  # spatial-hash cell size [pt]: larger than any glyph of the report
+#: Side margin of the report's pages [pt]: ``margin: (x: 1.8cm)`` in report/report.typ.
+MARGIN_X_PT = 1.8 / 2.54 * 72
+TOLERANCE_PT = 1.0  # a table rule's half stroke width and rounding
 
 
 @dataclass(frozen=True)
@@ -27,7 +32,7 @@ class Problem:
     """One layout problem: page (1-based), what, and the text involved."""
 
     page: int
-    kind: str  # "overlap" or "off page"
+    kind: str  # "overlap", "off page" or "past the text block"
     text: str
 
     def __str__(self) -> str:
@@ -89,3 +94,35 @@ def page_count(pdf: str | os.PathLike) -> int:
 
     with pdfplumber.open(pdf) as doc:
         return len(doc.pages)
+
+
+def _past_block(number: int, page, margin: float, limit: int) -> list[Problem]:
+    left, right = margin - TOLERANCE_PT, page.width - margin + TOLERANCE_PT
+    out: list[Problem] = []
+    rules = [e for e in (*page.lines, *page.rects) if e["x1"] - e["x0"] > 0.5
+             or e["bottom"] - e["top"] > 0.5]
+    for e in rules:
+        if e["x0"] < left or e["x1"] > right:
+            out.append(Problem(number, "past the text block",
+                               f"a table rule from x = {e['x0']:.0f} to {e['x1']:.0f} pt "
+                               f"(text block {margin:.0f}-{page.width - margin:.0f} pt)"))
+            break
+    wide = [c for c in page.chars if c["text"].strip() and (c["x0"] < left or c["x1"] > right)]
+    for c in wide[:limit]:
+        line = "".join(d["text"] for d in page.chars if abs(d["top"] - c["top"]) < 2)
+        out.append(Problem(number, "past the text block", line[:60]))
+    return out[:limit]
+
+
+def past_text_block(pdf: str | os.PathLike, *, margin_pt: float = MARGIN_X_PT,
+                    limit_per_page: int = 3) -> list[Problem]:
+    """Table rules and text of every page that reach past the text block (the page less
+    ``margin_pt`` each side): a table wider than the column, a cell's long word run out."""
+    import pdfplumber
+
+    problems = []
+    with pdfplumber.open(pdf) as doc:
+        for number, page in enumerate(doc.pages, start=1):
+            problems += _past_block(number, page, margin_pt, limit_per_page)
+            page.flush_cache()
+    return problems

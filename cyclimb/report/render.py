@@ -79,6 +79,8 @@ def spans_md(spans) -> str:
     for s in spans:
         if isinstance(s, dict) and "math" in s:
             out.append(f"{{math}}`{s['math']}`")
+        elif isinstance(s, dict) and "badge" in s:
+            out.append(f"{{bdg-{s['color']}}}`{_role_text(s['badge'])}`")
         elif isinstance(s, dict) and "doc" in s:
             out.append(f"{{doc}}`{_role_text(s['text'])} <{s['doc']}>`")
         elif isinstance(s, dict):
@@ -97,6 +99,9 @@ def _cell_md(cell) -> str:
 
 
 def _table_md(b: dict, asset) -> str:
+    """A table as a MyST list-table: its relative column widths (``widths``, the PDF's
+    too) become the HTML's, and custom.css wraps cells so it never runs past the text
+    column."""
     shown = len(b["rows"])
     full = (f"full table: {{download}}`{_role_text(b['csv'])} <{asset(b['csv'])}>`"
             if b.get("csv") else f"from {esc(b['source'])}")
@@ -104,11 +109,16 @@ def _table_md(b: dict, asset) -> str:
             + (f", first {shown} shown" if shown < b["total"] else "") + f"; {full}).\n\n")
     if not b["columns"]:
         return head
-    cells = [[esc(c) or " " for c in b["columns"]]] + [[_cell_md(v) or " " for v in r]
-                                                        for r in b["rows"]]
-    lines = ["| " + " | ".join(r) + " |" for r in cells]
-    lines.insert(1, "|" + "---|" * len(b["columns"]))
-    return head + "\n".join(lines) + "\n"
+    widths = b.get("widths") or [1] * len(b["columns"])
+    total = sum(widths)
+    # integer percentages that add up to 100 (docutils wants integers)
+    pct = [max(1, round(100 * w / total)) for w in widths]
+    pct[pct.index(max(pct))] += 100 - sum(pct)
+    rows = [[esc(c) for c in b["columns"]]] + [[_cell_md(v) for v in r] for r in b["rows"]]
+    body = "".join("* " + "".join(("- " if k == 0 else "  - ") + (c or "\u2014") + "\n"
+                                  for k, c in enumerate(r)) for r in rows)
+    return (head + ":::{list-table}\n:header-rows: 1\n:class: report-table\n"
+            f":widths: {' '.join(map(str, pct))}\n\n{body}:::\n")
 
 
 def panel_caption(b: dict, p: dict) -> str:
@@ -123,8 +133,8 @@ def _figure_md(b: dict, asset) -> str:
         text.append(f"**{esc(b['caption'])}**\n")
     q = b.get("quote")
     if q and q["text"]:
-        text.append(f"Thesis, section {esc(q['section'])} ({esc(q['title'])}), line "
-                    f"{esc(q['line'])}: \u201c{esc(q['text'])}\u201d\n")
+        text.append(f"Thesis, section {esc(q['section'])} ({esc(q['title'])}): "
+                    f"\u201c{esc(q['text'])}\u201d\n")
     elif q:
         text.append(f"The text of section {esc(q['section'])} does not name this figure.\n")
     if b.get("claims"):
@@ -164,6 +174,9 @@ def block_md(b: dict, asset) -> str:
         return f"````{b.get('language', 'text')}\n{b['text'].rstrip()}\n````\n"
     if kind == "math":
         return f"```{{math}}\n{b['latex']}\n```\n"
+    if kind == "details":
+        items = "".join(f"- {spans_md(i)}\n" for i in b["items"])
+        return f"::::{{dropdown}} {esc(b['title'])}\n:class-container: details\n\n{items}::::\n"
     if kind == "table":
         return _table_md(b, asset)
     if kind == "figure":
@@ -329,7 +342,7 @@ def write_typst(ctx, pages: list[dict], src: Path, meta: dict) -> None:
                     "claims": [spans(c) for c in b["claims"]]}
         if b["kind"] == "para":
             return {**b, "spans": spans(b["spans"])}
-        if b["kind"] == "list":
+        if b["kind"] in ("list", "details"):
             return {**b, "items": [spans(i) for i in b["items"]]}
         if b["kind"] == "table":
             return {**b, "columns": [breakable(c) for c in b["columns"]],

@@ -17,7 +17,10 @@ import re
 
 import pandas as pd
 
-from .blocks import Context
+from cyclimb.figures.report_figures import saddle_words
+
+from . import words
+from .blocks import Context, badge
 from .refs import named_figures
 
 VERDICTS = ("reproduces", "partly", "does not", "at the grid edge", "not diagnostic",
@@ -51,7 +54,9 @@ SECTION_PAGE = {"4.1": "figures-profiles", "4.2": "figures-profiles", "4.3": "fi
                 "4.4": "figures-acceleration", "4.5": "figures-cadence",
                 "4.6": "figures-saddle", "4.7": "figures-saddle", "4.8": "figures-saddle",
                 "4.9": "figures-friction", "4.10": "statistics"}
-VALUE_CHARS = 110  # a value longer than this is cut on the page (the CSV holds all)
+#: Badge colour (sphinx-design) of each verdict.
+BADGE = {"reproduces": "success", "partly": "warning", "does not": "danger",
+         "cannot be tested here": "secondary", "not tested": "light"}
 
 
 def section_of(text: str) -> str:
@@ -71,11 +76,29 @@ def default_saddle(ctx: Context, models) -> dict[str, float]:
     return out
 
 
-def _reading_name(reading: str) -> str:
-    """A reading label in words: ``'defaults; saddle_pct=100'`` -> ``'saddle 100 %'``."""
-    parts = [p.strip() for p in str(reading).split(";") if p.strip() != "defaults"]
-    return ", ".join(p.replace("saddle_pct=", "saddle ").replace("_", " ") for p in parts) \
-        or "defaults"
+def badge_span(verdict: str) -> dict:
+    """A verdict as a badge span (`cyclimb.report.blocks.badge`)."""
+    return badge(verdict, BADGE.get(verdict, "secondary"))
+
+
+def computed_saddle(ctx: Context, models) -> dict[str, float]:
+    """Model -> saddle height [%] its default reading was computed at: the headline
+    conditions' ``saddle_computed_pct`` where the thesis height cannot close the linkage
+    (the nearest reachable height), else the thesis height of `default_saddle`."""
+    out = default_saddle(ctx, models)
+    cond = ctx.csv("results/report/headline_conditions.csv")
+    if cond is not None and "saddle_computed_pct" in cond:
+        for row in cond.drop_duplicates("model").itertuples():
+            if pd.notna(row.saddle_computed_pct):
+                out[str(row.model)] = float(row.saddle_computed_pct)
+    return out
+
+
+def saddle_text(ctx: Context, models) -> dict[str, str]:
+    """Model -> the height of its default reading in words, as computed: ``"75 %"`` or
+    ``"99.4 %, the nearest the linkage reaches to 100 %"``."""
+    thesis, computed = default_saddle(ctx, models), computed_saddle(ctx, models)
+    return {m: saddle_words(thesis[m], computed[m]).removeprefix("saddle ") for m in models}
 
 
 def _pct(reading: str) -> float | None:
@@ -87,9 +110,13 @@ def claim_table(ctx: Context) -> tuple[pd.DataFrame, list[str]] | None:
     """One row per claim of ``data/claims.csv``, with each model's verdict and value.
 
     Columns: ``id, section, group, claim, thesis_value, figures`` and per model
-    ``<model>_verdict, <model>_value, <model>_other`` (verdicts at the other readings
-    where they differ, e.g. ``"72-80 %: partly"``). Claims missing from the results
-    are ``not tested``. Returns None without the ledger; else the table and the models.
+    ``<model>_verdict``, ``<model>_value`` (the check's measured value, whole),
+    ``<model>_short`` (it in one phrase, `cyclimb.report.words.short_value`),
+    ``<model>_detail`` (a list of lines: each measure, the height computed, and the other
+    readings that change the verdict, in words) and ``<model>_other`` (how many other
+    readings change the verdict, in words; empty when none does). Claims missing from the
+    results are ``not tested``. Returns None without the ledger; else the table and the
+    models.
     """
     text = ctx.csv("data/claims.csv", dtype=str)
     if text is None or "id" not in text:
@@ -105,13 +132,14 @@ def claim_table(ctx: Context) -> tuple[pd.DataFrame, list[str]] | None:
     out["figures"] = out["section"].map(lambda s: sorted(named_figures(s)))
     by = {k: g for k, g in res.groupby(["claim_id", "model"], sort=False)}
     for m in models:
-        verdicts, values, others = [], [], []
+        cols: dict[str, list] = {k: [] for k in ("verdict", "value", "short", "detail",
+                                                 "other")}
         for cid in out["id"]:
             g = by.get((cid, m))
             if g is None or g.empty:
-                verdicts.append("not tested")
-                values.append("")
-                others.append("")
+                for k, empty in (("verdict", "not tested"), ("value", ""), ("short", ""),
+                                 ("detail", []), ("other", "")):
+                    cols[k].append(empty)
                 continue
             pcts = g["reading"].map(_pct)
             if "default_reading" in g:  # the results mark each model's default reading
@@ -119,19 +147,52 @@ def claim_table(ctx: Context) -> tuple[pd.DataFrame, list[str]] | None:
             else:
                 pick = g[pcts == saddle[m]]
             row = (pick if not pick.empty else g).iloc[0]
-            verdicts.append(row["verdict"])
             v = str(row["value"])
-            values.append(v if len(v) <= VALUE_CHARS else v[:VALUE_CHARS].rstrip() + " …")
+            detail = words.detail_lines(v)
+            sub = str(row.get("substitution", "") or "")
+            if sub:
+                detail.append(_substitution_words(sub))
             rest = g[g.index != row.name]
-            diff = {}
+            diff: dict[str, dict[str, list[float]]] = {}
             for r, p in zip(rest.itertuples(), pcts[rest.index], strict=True):
                 if r.verdict != row["verdict"]:
-                    diff.setdefault(r.verdict, []).append(
-                        f"{p:g} %" if p is not None else _reading_name(r.reading))
-            others.append("; ".join(f"{', '.join(dict.fromkeys(ps))}: {v}"
-                                    for v, ps in diff.items()))
-        out[f"{m}_verdict"], out[f"{m}_value"], out[f"{m}_other"] = verdicts, values, others
+                    opts = "; ".join(x for x in str(r.reading).split(";")
+                                     if "saddle_pct=" not in x)
+                    diff.setdefault(r.verdict, {}).setdefault(opts, []).append(p)
+            for verdict, readings in diff.items():
+                detail.append(f"{verdict.capitalize()} under " + "; ".join(
+                    _reading_at(o, ps) for o, ps in readings.items()) + ".")
+            n_other = sum(len(ps) for r in diff.values() for ps in r.values())
+            cols["verdict"].append(row["verdict"])
+            cols["value"].append(v)
+            cols["short"].append(words.short_value(v))
+            cols["detail"].append(detail)
+            cols["other"].append(
+                "" if not n_other else f"{n_other} of {len(rest)} other readings differ")
+        for k, vals in cols.items():
+            out[f"{m}_{k}"] = vals
     return out.reset_index(drop=True), models
+
+
+def _reading_at(options: str, pcts) -> str:
+    """Options of a reading in words with the saddle heights it was tried at:
+    ``"the default reading at 72 and 75 %"``."""
+    known = sorted({float(p) for p in pcts if p is not None})
+    at = (" at " + ", ".join(f"{p:g}" for p in known[:-1]) + (" and " if len(known) > 1
+                                                                else "")
+          + f"{known[-1]:g} %") if known else ""
+    what = words.reading_words(options)
+    return ("the default reading" if what == "default reading" else what) + at
+
+
+def _substitution_words(text: str) -> str:
+    """``"saddle 100 % computed at 99.4 % (nearest reachable height, E-REACH)"`` ->
+    ``"Computed at 99.4 %, the nearest the linkage reaches to 100 % (erratum E-REACH)."``"""
+    m = re.match(r"saddle ([\d.]+) % computed at ([\d.]+) %", text)
+    if not m:
+        return text[:1].upper() + text[1:] + "."
+    return (f"Computed at {saddle_words(float(m.group(1)), float(m.group(2)))[7:]} "
+            "(erratum E-REACH).")
 
 
 def counts(claims: pd.DataFrame, models) -> pd.DataFrame:

@@ -282,11 +282,13 @@ def test_first_page_states_the_verdict_from_the_tables(built):
             f"under the printed model, {c['reproduces']} under the consistent model; "
             f"{p['does not']} and {c['does not']} are contradicted)") in summary
     # consistent at its default reading (80 %), not at 100 % where nothing is testable
-    assert "consistent: 80 % saddle height" in summary
+    assert "consistent model at 80 %" in summary
     assert re.search(rf"partly {0} {c['partly']}", summary)
     assert "The printed moments (eqs 3.94-3.112 as printed) fail the power balance" in summary
-    assert re.search(r"consistent model closes .* 1\.00-82\.89 %.* 90 % cannot be reached",
-                     summary)
+    assert re.search(r"Read as the vertical hip height \(Table 4\.1\)"
+                     r"(?: \(its default reading\))?, the consistent model closes the "
+                     r"linkage of Table 4\.1 from 1 % to "
+                     r"82\.89 % .* 90 % cannot be reached", summary)
     for word in ("reproduces:", "partly:", "does not:", "cannot be tested here:"):
         assert word in summary
     # markdown-special characters of the data come through literally; names as symbols
@@ -301,8 +303,14 @@ def test_claims_page_has_every_claim_once_per_row(built):
     for cid in expect["claims"]["ids"]:
         assert cid in text, f"claim {cid} is not on the claims page"
     assert len(expect["claims"]["ids"]) == 96  # the ledger of data/claims.csv
-    # the reading that changes a verdict is named beside the default one
-    assert "(other readings: 100 %: cannot be tested here; 72 %: partly)" in text
+    # each row: a verdict badge and the value in words; the readings that change the
+    # verdict counted in the row and named in its collapsed detail
+    body = (html / "claims.html").read_text(encoding="utf-8")
+    assert body.count(" sd-badge ") >= 2 * 96
+    assert "2 of 2 other readings differ" in text
+    assert "Cannot be tested here under the default reading at 100 %." in text
+    assert "Partly under the default reading at 72 %." in text
+    assert body.count("<details") >= 96
     # the verdicts that are no test of the model are counted apart
     assert "counted apart: 0 not diagnostic, 0 cannot be tested here" in text
 
@@ -340,7 +348,8 @@ def test_model_page_sets_equations_as_mathematics(built):
     _, made, _ = built
     model = (made["html"].parent / "model.html").read_text(encoding="utf-8")
     assert model.count("<math") >= 12  # the derivation summary, one per equation
-    assert "Eq. (3.17a), thesis line 212" in text_of(parse(made["html"].parent / "model.html"))
+    model_text = text_of(parse(made["html"].parent / "model.html"))
+    assert "Eq. (3.17a): loop closure" in model_text and "thesis line" not in model_text
 
 
 def test_executed_notebooks_are_titled_by_family_and_model(built):
@@ -531,7 +540,7 @@ def test_published_values_lead_and_closing_note(tmp_path):
     assert kinds[:4] == ["heading", "para", "figure", "table"]
     assert "Of 4 comparisons of 2 published values" in lead[1]["spans"][0]
     assert "1 reproduce" in lead[1]["spans"][0] and "1 of the 2 values" in lead[1]["spans"][0]
-    assert lead[2]["title"] == "Compendium figure fig8_01"
+    assert lead[2]["title"] == "Figure 8.1 (compendium)"
     assert lead[3]["rows"][0][:5] == ["a", "cadence of least knee moment", "105", "rpm", ">=200"]
     items = [" ".join(i) for i in closing[1]["items"]]
     assert items[0].startswith("cadence of least knee moment: published 105 rpm; model")
@@ -541,3 +550,88 @@ def test_published_values_lead_and_closing_note(tmp_path):
     lead, closing = report.published_blocks(report.Context(tmp_path / "empty"),
                                             report.figure_table(ctx))
     assert lead[-1]["kind"] == "missing" and closing == []
+
+
+def test_pdf_tables_fit_the_text_block(built):
+    """No table rule or cell text of the PDF reaches past the text block."""
+    from cyclimb.report import pdfcheck
+
+    _, made, _ = built
+    assert pdfcheck.past_text_block(made["pdf"]) == []
+
+
+def test_text_block_check_finds_a_table_wider_than_the_text(tmp_path):
+    """The width check can fail: a three-column table of 8 cm columns on an A4 page with the
+    report's margins; the same table in fractional columns passes."""
+    import typst
+
+    from cyclimb.report import pdfcheck
+
+    head = '#set page(paper: "a4", margin: (x: 1.8cm, y: 2cm))\n' \
+        '#set text(font: "Libertinus Serif")\n'
+    for name, cols in (("wide", "(8cm, 8cm, 8cm)"), ("fits", "(1fr, 1fr, 1fr)")):
+        (tmp_path / f"{name}.typ").write_text(
+            head + f"#table(columns: {cols}, [first cell], [second cell], [third cell])\n")
+        (tmp_path / f"{name}.pdf").write_bytes(
+            typst.compile(str(tmp_path / f"{name}.typ"), ignore_system_fonts=True))
+    wide = pdfcheck.past_text_block(tmp_path / "wide.pdf")
+    assert wide and {p.kind for p in wide} == {"past the text block"}
+    assert pdfcheck.past_text_block(tmp_path / "fits.pdf") == []
+
+
+def _html_pages(html_dir: Path) -> list[Path]:
+    return [p for p in sorted(html_dir.rglob("*.html"))
+            if "_static" not in p.relative_to(html_dir).parts
+            and p.name not in ("genindex.html", "search.html")]
+
+
+def _prose_problems(html_dir: Path) -> list[str]:
+    from .prose import problems, prose_of
+
+    out = []
+    for page in _html_pages(html_dir):
+        out += [f"{page.relative_to(html_dir)}: {p}"
+                for p in problems(prose_of(page.read_text(encoding="utf-8")))]
+    return out
+
+
+def test_prose_reads_as_prose_on_every_page(built):
+    """Every page of the fixture report: no code names of the model's options, no sentence
+    in lower case, no number glued to a word."""
+    _, made, _ = built
+    assert _prose_problems(made["html"].parent) == []
+
+
+def test_prose_check_finds_what_it_should():
+    """The text check can fail: a code name, a name=value, a lower-case sentence start and
+    a number glued to a word are each found; quotations, abbreviations and paths pass."""
+    from .prose import problems, prose_of
+
+    bad = prose_of("<article><p>Read as hip_to_pedal. consistent model: 3 of 7.</p>"
+                   "<li>at ratio_pct=0.01 and 95, 75Ten subjects</li></article>")
+    kinds = sorted(p.split(" ")[0] + " " + p.split(" ")[1] for p in problems(bad))
+    assert kinds == ["code name", "code name=value", "number glued", "sentence starts"], kinds
+    good = prose_of("<article><p>See eq. 3.40 and Fig. 4 for e.g. the knee. The thesis says "
+                    "\u201cit was. the end\u201d. Saddle heights: the printed model. Read "
+                    "<code>saddle_pct</code> in results/sweeps/reach_table.csv.</p>"
+                    "<pre>hip_to_pedal</pre></article>")
+    assert problems(good) == []
+
+
+def test_every_registered_png_of_the_build_is_at_least_1000_px_wide():
+    """Every figure the pipeline drew in this checkout (figures/index.csv) is at least
+    1,000 px wide, so that it stays sharp at the report's column width (skipped when the
+    figures are not built)."""
+    from PIL import Image
+
+    index = REPO_DIR / "figures" / "index.csv"
+    if not index.exists():
+        pytest.skip(f"{index} not built (snakemake -j2)")
+    with index.open(newline="", encoding="utf-8") as fh:
+        files = [REPO_DIR / r["file"] for r in csv.DictReader(fh)
+                 if r["file"].endswith(".png")]
+    drawn = [f for f in files if f.exists()]
+    assert drawn, "figures/index.csv lists no drawn PNG"
+    narrow = {f.relative_to(REPO_DIR).as_posix(): Image.open(f).size[0] for f in drawn
+              if Image.open(f).size[0] < 1000}
+    assert narrow == {}

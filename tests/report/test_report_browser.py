@@ -150,3 +150,70 @@ def test_first_screen_of_the_built_report(driver):
         pytest.skip(f"{index} not built (snakemake -j2 report)")
     info = _first_screen(driver, index, SHOTS / "first_screen.png")
     _assert_first_screen(info, str(index))
+
+
+#: Elements of the article whose right edge lies past the article's, unless a scrolling
+#: ancestor inside the article clips them (a notebook's wide output scrolls in its box).
+OVERFLOW_JS = """
+const art = document.querySelector('article.bd-article') || document.querySelector('article');
+if (!art) return {width: 0, over: ['no article']};
+const right = art.getBoundingClientRect().right + 1;
+const clipped = e => {
+  for (let a = e.parentElement; a && a !== art; a = a.parentElement) {
+    const ox = getComputedStyle(a).overflowX;
+    if (ox === 'auto' || ox === 'scroll' || ox === 'hidden') return true;
+  }
+  return false;
+};
+const over = [];
+for (const e of art.querySelectorAll('*')) {
+  const r = e.getBoundingClientRect();
+  if (r.width > 0 && r.right > right && !clipped(e))
+    over.push(e.tagName + (e.className ? '.' + String(e.className).split(' ')[0] : '')
+              + ' ' + Math.round(r.width) + ' px to x = ' + Math.round(r.right));
+}
+return {width: Math.round(art.getBoundingClientRect().width), over: over.slice(0, 5)};
+"""
+
+
+def _overflowing_pages(driver, html_dir: Path) -> dict[str, list[str]]:
+    driver.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                           {"width": 1400, "height": 900, "deviceScaleFactor": 1,
+                            "mobile": False})
+    out = {}
+    try:
+        for page in sorted(p for p in html_dir.rglob("*.html") if "_static" not in p.parts
+                           and p.name not in ("genindex.html", "search.html")):
+            driver.get(page.as_uri())
+            info = driver.execute_script(OVERFLOW_JS)
+            if info["over"]:
+                out[str(page.relative_to(html_dir))] = info["over"]
+    finally:
+        driver.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+    return out
+
+
+def test_no_page_overflows_its_main_column(driver, html_dir):
+    """At 1,400 px no table, image, formula or code block of any page reaches past the
+    main text column (a wide notebook output scrolls inside its own box)."""
+    assert _overflowing_pages(driver, html_dir) == {}
+
+
+def test_no_page_of_the_built_report_overflows(driver):
+    """The same on the report the pipeline built in this checkout (skipped without one)."""
+    html = REPO_DIR / "report" / "_build" / "html"
+    if not (html / "index.html").exists():
+        pytest.skip(f"{html} not built (snakemake -j2 report)")
+    assert _overflowing_pages(driver, html) == {}
+
+
+def test_overflow_check_finds_a_table_wider_than_the_column(driver, tmp_path):
+    """The check can fail: a page whose article holds a 2,000 px table."""
+    page = tmp_path / "wide.html"
+    page.write_text('<html><body><article class="bd-article" style="width: 700px">'
+                    '<p>text</p><table style="width: 2000px"><tr><td>wide</td></tr></table>'
+                    '<div style="overflow-x: auto"><table style="width: 2000px"><tr>'
+                    '<td>scrolls</td></tr></table></div></article></body></html>')
+    found = _overflowing_pages(driver, tmp_path)
+    assert list(found) == ["wide.html"] and len(found["wide.html"]) >= 1
+    assert all("2000 px" in x for x in found["wide.html"][:1])
