@@ -114,6 +114,8 @@ def lowercase_starts(run: str) -> list[str]:
         word = before.rstrip(".").split("(")[-1]
         if before.endswith(("..", "\u2026")):
             continue  # an ellipsis inside a quotation
+        if m.group(2) == "!" and before[-1:].isdigit():
+            continue  # a factorial ("3! orders")
         if word in ABBREVIATIONS or re.fullmatch(r"[A-Za-z]", word) \
                 or re.search(r"\d\.$", before + m.group(2)) and m.group(2) == "." \
                 and re.fullmatch(r"[\d.]+", before):
