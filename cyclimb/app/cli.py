@@ -298,6 +298,16 @@ def main(argv=None) -> int:
         sys.stdout = real
 
 
+def _option_value(argv, name):
+    """The value of option ``name`` in ``argv`` (``--name X`` or ``--name=X``), else None."""
+    for i, arg in enumerate(argv):
+        if arg == name and i + 1 < len(argv):
+            return argv[i + 1]
+        if arg.startswith(name + "="):
+            return arg.split("=", 1)[1]
+    return None
+
+
 def _run(argv) -> int:
     if argv and argv[0] == "digitise":
         from cyclimb.app.digitise import main_digitise
@@ -305,9 +315,12 @@ def _run(argv) -> int:
         return main_digitise(argv[1:])
     if argv and argv[0] == "fit":
         from cyclimb.app.fit_command import main_fit
-        from cyclimb.io.files import UnsafeDestinationError
+        from cyclimb.io.files import UnsafeDestinationError, check_destination
 
         try:
+            plot = _option_value(argv[1:], "--plot")
+            if plot:
+                check_destination(plot)  # before any work
             return main_fit(argv[1:])
         except UnsafeDestinationError as err:  # --plot names a folder, device or no folder
             print(f"cyclimb fit: error: --plot {' '.join(str(err).split())}", file=sys.stderr)
