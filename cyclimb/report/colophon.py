@@ -213,10 +213,13 @@ def _names(authors: Sequence[Mapping] | None) -> str:
 
 
 def _entry(work: Mapping) -> str:
-    """One CFF work (the root or a reference) as one line; only the fields it states."""
+    """One CFF work (the root or a reference) as one line; only the fields it states.
+
+    The title is quoted (it may start in lower case, as ``cyclimb`` does).
+    """
     year = work.get("year") or str(work.get("date-released") or "")[:4]
     bits = [f"{_names(work.get('authors'))}" + (f" ({year})." if year else "."),
-            f"{str(work['title']).rstrip('.')}."]
+            f"\u201c{str(work['title']).rstrip('.')}.\u201d"]
     if work.get("version"):
         bits.append(f"Version {work['version']}.")
     kind = " ".join(str(k) for k in (work.get("thesis-type"), work.get("type")) if k)

@@ -115,10 +115,11 @@ def test_citation_references_the_thesis_and_invents_nothing(cff):
 
 def test_the_colophon_reads_the_citation_file(cff):
     cite = colophon.citation(CFF.read_text(encoding="utf-8"))
-    assert cite.software.startswith(f"The cyclimb developers. {cff['title']}.")
+    assert cite.software.startswith(f"The cyclimb developers. \u201c{cff['title']}.\u201d")
     assert f"Version {cff['version']}." in cite.software
     assert cite.references == (
-        f"Author not named in the available text of the thesis. {THESIS_TITLE}. [thesis].",)
+        f"Author not named in the available text of the thesis. \u201c{THESIS_TITLE}.\u201d "
+        "[thesis].",)
     assert cite.licence == "MIT" and cite.message == cff["message"].strip()
 
 
@@ -130,8 +131,9 @@ def test_the_colophon_formats_persons_and_states_only_what_the_file_states():
         "references": [{"type": "thesis", "title": "A thesis", "thesis-type": "PhD",
                         "authors": [{"family-names": "Doe"}], "year": 1999,
                         "institution": {"name": "Some University"}}]}))
-    assert cite.software == "van Beethoven, Ludwig; Lab. T. [software]."
-    assert cite.references == ("Doe (1999). A thesis. [PhD thesis], Some University.",)
+    assert cite.software == "van Beethoven, Ludwig; Lab. \u201cT.\u201d [software]."
+    assert cite.references == (
+        "Doe (1999). \u201cA thesis.\u201d [PhD thesis], Some University.",)
     assert cite.licence == "MIT or BSD-3-Clause"
     with pytest.raises(ValueError, match="no title"):
         colophon.citation("cff-version: 1.2.0\n")
@@ -213,3 +215,11 @@ def test_contributing_names_only_files_that_exist():
     assert not missing, f"CONTRIBUTING.md names files that do not exist: {missing}"
     for step in ("make lint", "make test"):
         assert step in text
+
+
+def test_the_colophon_citation_reads_as_prose():
+    # The report's prose check (tests/report/prose.py): the lower-case title is quoted.
+    from tests.report.prose import problems
+
+    cite = colophon.citation(CFF.read_text(encoding="utf-8"))
+    assert problems([cite.message, cite.software + " Commit 0123abc.", *cite.references]) == []
