@@ -126,7 +126,7 @@ uncertainty:
     # analysis already sample only option combinations under which the Table 4.1 rider's
     # linkage closes at 72 and 75 % (data/uncertainty_README.md, sampling rule), which
     # leaves out these same choices: consistent foot_reference=horizontal (closes at most
-    # up to 72.06 %), printed quadratic_constant=eq3.39 (at most 54.10 %).
+    # up to 72.06 %), printed quadratic_constant=eq3.39 (at most 71.37 %).
     fixed:
       consistent: {foot_reference: vertical}
       printed: {quadratic_constant: eq3.40}

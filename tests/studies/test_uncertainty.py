@@ -236,7 +236,7 @@ def test_distribution_summary_counts_nan(specs):
 def test_admissible_excludes_the_choices_that_cannot_close(specs):
     """Consistent: the horizontal foot does not reach 75 % under any saddle reading (at most
     72.06 %, with hip_to_pedal), so half of the equal-weight option grid (every combination
-    with it) is left out; printed: eq. 3.39 reaches at most 54.10 %, again half."""
+    with it) is left out; printed: eq. 3.39 reaches at most 71.37 %, again half."""
     for model, option, dropped in (("consistent", "foot_reference", "horizontal"),
                                    ("printed", "quadratic_constant", "eq3.39")):
         a = uq.admissible(specs, model)
