@@ -146,10 +146,8 @@ sobol.pivot_table(index=["model", "input"], columns="output", values="ST").round
 hinge = [o for o in ("knee_minus_ankle_at_claim_Nm_ref", "hip_minus_ankle_at_claim_Nm_ref",
                      "knee_crosses_near_claim_ref", "hip_crosses_near_claim_ref")
          if o in set(sobol["output"])]
-sobol[sobol["output"].isin(hinge)].groupby(["model", "output"]).agg(
-    constant=("constant", "first"), mean=("mean", "first"), top_input=(
-        "ST", lambda v: sobol.loc[v.idxmax(), "input"] if v.notna().any() else ""),
-    top_ST=("ST", "max")).round(3)
+top = sobol[sobol["output"].isin(hinge)].sort_values("ST", ascending=False, kind="stable")
+top.groupby(["model", "output"]).first()[["constant", "mean", "min", "max", "input", "ST"]]
 
 # %% [markdown]
 # **Figure 7.3.** Total- and first-order Sobol indices of the knee average, the hip average
