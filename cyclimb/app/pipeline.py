@@ -91,10 +91,7 @@ def step_reach(args) -> None:
     low, high = readings.stated_saddle_range()
     rows = []
     for model in ("printed", "consistent"):
-        names = ("saddle_definition", "foot_reference", "knee_branch")
-        if model == "printed":  # the constant of eq. 3.39/3.40 only exists there
-            names += ("quadratic_constant",)
-        for opts in option_grid(model, names):
+        for opts in option_grid(model, readings.GEOMETRY_OPTIONS[model]):
             rr = reachable_saddle(model, opts, n_angles=args.angles)
             sd = opts.saddle_definition
             rows.append({"model": model, "saddle_definition": sd,

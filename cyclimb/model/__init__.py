@@ -8,19 +8,23 @@
 - :mod:`~cyclimb.model.printed`: eqs 3.19-3.112 as printed.
 - :mod:`~cyclimb.model.reach`: whether a saddle height closes the linkage.
 - :mod:`~cyclimb.model.partition`: static and kinematic parts (A.1-A.15).
-- :mod:`~cyclimb.model.solver`: the one assembly, :func:`solve`, used by every study.
+- :mod:`~cyclimb.model.solver`: the one assembly, :func:`solve`, used by every study; with
+  ``keep_state=True`` it also returns the linkage state (:class:`State`) it solved.
+- :mod:`~cyclimb.model.pose`: joint positions at given crank angles, :func:`pose`.
 - :mod:`~cyclimb.model.kernel`: the same equations fused into one compiled pass (numba),
   ``solve(..., engine='numba')``, the default; ``engine='numpy'`` is the reference.
 
 May import: :mod:`cyclimb.io`. Never a study, evidence, figure, report or app module.
 """
 
+from .pose import POINTS, Pose, pose
 from .solver import (
     CONDITION_RANGES,
     DISTAL,
     ENGINES,
     JOINTS,
     Result,
+    State,
     check_condition,
     geometry,
     reachable_saddle,
@@ -33,9 +37,13 @@ __all__ = [
     "DISTAL",
     "ENGINES",
     "JOINTS",
+    "POINTS",
+    "Pose",
     "Result",
+    "State",
     "check_condition",
     "geometry",
+    "pose",
     "reachable_saddle",
     "solve",
     "usable_saddle",

@@ -19,7 +19,9 @@ import numpy as np
 import pandas as pd
 
 from cyclimb.model import anthropometry, bicycle, dynamics, kinematics, mass_centres, printed, reach
-from cyclimb.model.dynamics import JointMoment
+from cyclimb.model.dynamics import JointLoads, JointMoment
+from cyclimb.model.kinematics import Linkage
+from cyclimb.model.mass_centres import MassCentres
 from cyclimb.model.params import (
     Bike,
     Options,
@@ -63,6 +65,53 @@ def check_condition(name, value):
 
 
 @dataclass(frozen=True)
+class State:
+    """The linkage state :func:`solve` computed the moments from (``keep_state=True``).
+
+    Arrays have the shape of the conditions plus the crank angles, ``S + (n,)``, and
+    ``(2,)`` more for planar vectors. Where the linkage cannot close at a crank angle the
+    entries are NaN (the moments of such a condition are NaN at every angle).
+
+    Attributes
+    ----------
+    linkage : Linkage or PrintedKinematics
+        Consistent model: positions [m], velocities [m/s] and accelerations [m/s^2] of
+        pedal, ankle, knee and hip with the segment angles and rates (eqs 3.17-3.78, see
+        :class:`cyclimb.model.kinematics.Linkage`). Printed model: the angles, rates and
+        centre-of-mass accelerations of the printed equations
+        (:class:`cyclimb.model.printed.PrintedKinematics`); they do not close the loop
+        (erratum E-3.26), so there are no joint positions (use :func:`cyclimb.model.pose`).
+    centres : MassCentres or None
+        Consistent model: segment centres of mass and their rates (eqs 3.79-3.90).
+        Printed model: None.
+    loads : JointLoads or PrintedLoads
+        Joint reaction forces [N] and moments [N m]. Consistent model: ``loads.F_P`` is the
+        force of the pedal on the foot (the foot's force on the pedal is ``-F_P``).
+    """
+
+    linkage: Linkage | printed.PrintedKinematics
+    centres: MassCentres | None
+    loads: JointLoads | printed.PrintedLoads
+
+    @property
+    def pedal_velocity(self):
+        """Velocity of the pedal point in the bicycle frame [m/s], ``S + (n, 2)``
+        (consistent model only)."""
+        if not isinstance(self.linkage, Linkage):
+            raise ValueError("the printed equations give no pedal velocity; use the "
+                             "consistent model's state")
+        return self.linkage.P_d
+
+    @property
+    def crank_power(self):
+        """Power the foot delivers to the pedal, ``-F_P . P_d`` [W], ``S + (n,)``
+        (consistent model only)."""
+        v = self.pedal_velocity
+        F = -np.asarray(self.loads.F_P)
+        return F[..., 0] * v[..., 0] + F[..., 1] * v[..., 1]
+
+
+@dataclass(frozen=True)
 class Result:
     """Joint moments over crank angle for a grid of conditions.
 
@@ -82,6 +131,8 @@ class Result:
         False where the linkage cannot close at some crank angle (moments are NaN there).
     ankle, knee, hip : JointMoment
         Moments and components [N m], each of shape S + (n,).
+    state : State or None
+        The linkage state the moments come from, if ``solve(..., keep_state=True)``.
     """
 
     model: str
@@ -96,6 +147,7 @@ class Result:
     ankle: JointMoment
     knee: JointMoment
     hip: JointMoment
+    state: State | None = None
 
     @property
     def crank_angle_deg(self):
@@ -184,7 +236,8 @@ ENGINES = ("numba", "numpy")
 def solve(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, model="consistent",
           options: Options | None = None, rider: Rider | None = None, bike: Bike | None = None,
           segments: anthropometry.Segments | None = None, pedal: PedalLoad | None = None,
-          n_angles: int = 72, on_unreachable: str = "raise", engine: str = "numba") -> Result:
+          n_angles: int = 72, on_unreachable: str = "raise", engine: str = "numba",
+          keep_state: bool = False) -> Result:
     """Joint moments over one revolution for every combination of the conditions.
 
     Parameters
@@ -220,6 +273,11 @@ def solve(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, model="consistent",
         point, no temporaries) or the numpy reference that evaluates the per-section modules
         in cache-sized blocks. Same equations; results agree to round-off. With ``pedal``
         the numpy engine is used (the kernel has the thesis load and foot angle only).
+    keep_state : bool
+        Also return the linkage state the moments are computed from (:class:`State`:
+        positions, velocities, centres of mass, pedal force, joint loads) as
+        ``Result.state``. Uses the numpy engine over all conditions at once: memory grows
+        with conditions x angles (about 1 kB per point), so keep it for small grids.
     """
     for name, value in (("rpm", rpm), ("accel", accel), ("saddle_pct", saddle_pct), ("mu", mu)):
         check_condition(name, value)
@@ -248,8 +306,8 @@ def solve(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, model="consistent",
                **{f.name: getattr(bike, f.name) for f in fields(bike)})
     per = {k: flat(np.asarray(v, dtype=float)) for k, v in per.items()}
     N = int(np.prod(S, dtype=int))
-    if pedal is not None:
-        engine = "numpy"  # a load with its own foot angle runs through the per-section modules
+    if pedal is not None or keep_state:
+        engine = "numpy"  # a load with its own foot angle, or the state, needs the modules
     if engine == "numba":
         from cyclimb.model import kernel  # compiles (or loads the cache) on first use
 
@@ -270,6 +328,8 @@ def solve(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, model="consistent",
             out = kernel.moments(model, opts, q1, P, keep)  # (joint, field, N, n), NaN if ~keep
         out = {j: {f.name: out[a, b] for b, f in enumerate(fields(JointMoment))}
                for a, j in enumerate(JOINTS)}
+    elif keep_state:
+        out, state = _moments_with_state(model, opts, q1, per, N, keep, pedal, S)
     else:
         out = _moments_blocks(model, opts, q1, per, N, keep, pedal)
     moments = {j: JointMoment(**{k: v.reshape(S + (n_angles,)) for k, v in out[j].items()})
@@ -277,7 +337,7 @@ def solve(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, model="consistent",
     return Result(model=model, options=opts, q1=q1, rpm=np.broadcast_to(rpm, S),
                   accel=np.broadcast_to(accel, S), saddle_pct=np.broadcast_to(saddle_pct, S),
                   mu=np.broadcast_to(mu, S), l_y=np.broadcast_to(l_y, S), reachable=reachable,
-                  **moments)
+                  state=state if keep_state else None, **moments)
 
 
 #: Crank-angle points per computation block: large enough to amortise Python overhead,
@@ -325,6 +385,45 @@ def _moments_blocks(model, opts, q1, per, N, keep, pedal=None):
     return out
 
 
+def _moments_with_state(model, opts, q1, per, N, keep, pedal, S):
+    """numpy engine over all conditions at once: the moments of :func:`_moments_blocks`
+    (NaN where ``keep`` is False) and the :class:`State` they come from, shaped S + (n,)."""
+    with np.errstate(invalid="ignore", divide="ignore"):
+        state = _compute(model, opts, q1, per, pedal, full_state=True)
+    loads = state.loads
+    out = {j: {f.name: np.array(np.broadcast_to(getattr(getattr(loads, j), f.name),
+                                                (N, len(q1))))
+               for f in fields(JointMoment)} for j in JOINTS}
+    for j in JOINTS:
+        for v in out[j].values():
+            v[~keep] = np.nan
+
+    n = len(q1)
+
+    def shaped(obj):
+        """Every array field broadcast to S + (n,), planar vectors to S + (n, 2).
+
+        In :class:`Linkage`, :class:`MassCentres` and :class:`JointLoads` the capitalised
+        fields (points P, A, K, Hp, centres G_*, forces F_*) are the planar vectors; the
+        printed model's fields are all scalars per crank angle.
+        """
+        if obj is None:
+            return None
+        parts = {}
+        for f in fields(obj):
+            v = getattr(obj, f.name)
+            if isinstance(v, JointMoment):
+                parts[f.name] = shaped(v)
+            else:
+                vector = isinstance(obj, (Linkage, MassCentres, JointLoads)) and f.name[0].isupper()
+                tail = (2,) if vector else ()
+                parts[f.name] = np.broadcast_to(v, (N, n) + tail).reshape(S + (n,) + tail)
+        return type(obj)(**parts)
+
+    return out, State(linkage=shaped(state.linkage), centres=shaped(state.centres),
+                      loads=shaped(state.loads))
+
+
 def _crank_states(p):
     """Crank speed and acceleration [rad/s, rad/s^2] of a block, as columns (eq. 3.11)."""
     q1_d = _col(rpm_to_rad_s(p["rpm"]))
@@ -343,8 +442,9 @@ def _pedal_foot(pedal, opts, q1, p):
                                   (fa.q2, fa.q2_d, fa.q2_dd, fa.phi_f)))
 
 
-def _compute(model, opts, q1, p, pedal=None):
-    """Joint loads for one block of conditions (1-D per-condition arrays or scalars)."""
+def _compute(model, opts, q1, p, pedal=None, *, full_state=False):
+    """Joint loads for one block of conditions (1-D per-condition arrays or scalars);
+    with ``full_state`` the :class:`State` (linkage, centres of mass, loads) instead."""
     c = lambda name: _col(p[name])  # noqa: E731
     q1_d, q1_dd = _crank_states(p)
     xdd, muc, g = c("accel"), c("mu"), c("g")
@@ -362,12 +462,14 @@ def _compute(model, opts, q1, p, pedal=None):
                                       pedal_load=opts.pedal_load)
         else:  # the pedal pushes the foot back: minus the foot's force on the pedal
             F_P = -pedal.on_pedal(np.broadcast_to(q1, foot.q2.shape), foot)
-        return dynamics.joint_loads(lk, mc, F_P, xdd, g=g, travel_direction=opts.travel_direction,
-                                    **mass)
+        loads = dynamics.joint_loads(lk, mc, F_P, xdd, g=g,
+                                     travel_direction=opts.travel_direction, **mass)
+        return State(linkage=lk, centres=mc, loads=loads) if full_state else loads
     kin = printed.printed_kinematics(q1, q1_d, q1_dd, l_y=c("l_y"), knee_branch=opts.knee_branch,
                                      quadratic_constant=opts.quadratic_constant, **geo)
-    return printed.printed_loads(q1, xdd, muc, kin, l_f=geo["l_f"], l_s=geo["l_s"],
-                                 l_t=geo["l_t"], F_R=c("F_R"), M_BR=M_BR, g=g, **mass)
+    loads = printed.printed_loads(q1, xdd, muc, kin, l_f=geo["l_f"], l_s=geo["l_s"],
+                                  l_t=geo["l_t"], F_R=c("F_R"), M_BR=M_BR, g=g, **mass)
+    return State(linkage=kin, centres=None, loads=loads) if full_state else loads
 
 
 def _unreachable_error(model, opts, q1, ok_angle, reachable, saddle_pct, l_y, rider, bike):

@@ -44,10 +44,10 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from cyclimb.model import bicycle, kinematics, mass_centres, solve
+from cyclimb.model import mass_centres, solve
 from cyclimb.model.anthropometry import Segments
 from cyclimb.model.kinematics import Linkage, cross
-from cyclimb.model.params import Options, rpm_to_rad_s, thesis_bike, thesis_rider
+from cyclimb.model.params import Options, thesis_bike, thesis_rider
 from cyclimb.model.solver import PedalLoad, Result, geometry
 
 JOINTS = ("ankle", "knee", "hip")
@@ -189,11 +189,11 @@ def leg(load: PedalLoad, *, rpm, saddle_pct, accel=0.0, options: Options | None 
         rider=None, bike=None, n_angles=72) -> Leg:
     """Moments of the consistent model under ``load`` and the kinematics they come from.
 
-    The moments are :func:`cyclimb.model.solve`'s (``pedal=load``, unreachable conditions
-    masked). ``solve`` returns moments only, so the kinematics are evaluated again here with
-    the same model functions (the load's foot angle, eq. 3.11 for q1_dd, eq. 3.17 and its
-    rates, the centres of mass of eqs 3.79-3.90); the power balance
-    (:func:`balance_residual`, tested to 1e-9 of the crank power) ties the two together.
+    Moments and the linkage state they are computed from both come from one
+    :func:`cyclimb.model.solve` call (``pedal=load``, ``keep_state=True``, unreachable
+    conditions masked): the load's foot angle, eq. 3.11 for q1_dd, eq. 3.17 and its rates,
+    the centres of mass of eqs 3.79-3.90 and the pedal force. The power balance
+    (:func:`balance_residual`) then checks the moments against that state.
 
     Parameters
     ----------
@@ -210,26 +210,11 @@ def leg(load: PedalLoad, *, rpm, saddle_pct, accel=0.0, options: Options | None 
     rider = rider or thesis_rider()
     bike = bike or thesis_bike()
     res = solve(rpm, accel, saddle_pct, 0.0, model="consistent", options=opts, rider=rider,
-                bike=bike, pedal=load, n_angles=n_angles, on_unreachable="mask")
-    seg = geometry(rider, bike, opts)
-    col = lambda x: np.asarray(x, dtype=float)[..., None]  # noqa: E731
-    q1 = res.q1
-    q1b = np.broadcast_to(q1, res.rpm.shape + (len(q1),))
-    q1_d = col(rpm_to_rad_s(res.rpm))
-    q1_dd = col(bicycle.crank_acceleration(res.accel, r_bw=bike.r_bw, T_wheel=bike.T_wheel,
-                                           T_cog=bike.T_cog))
-    foot = load.foot(q1b, q1_d, q1_dd, l_c=bike.l_c, l_f=seg.l_f,
-                     foot_reference=opts.foot_reference)
-    foot = kinematics.FootAngle(*(np.broadcast_to(v, q1b.shape) for v in
-                                  (foot.q2, foot.q2_d, foot.q2_dd, foot.phi_f)))
-    with np.errstate(invalid="ignore", divide="ignore"):
-        lk = kinematics.linkage(q1, q1_d, q1_dd, l_c=bike.l_c, l_f=seg.l_f, l_s=seg.l_s,
-                                l_t=seg.l_t, l_x=bike.l_x, l_y=col(res.l_y),
-                                foot_reference=opts.foot_reference, knee_branch=opts.knee_branch,
-                                foot=foot)
-    mc = mass_centres.mass_centres(lk, c_f=seg.c_f, c_s=seg.c_s, c_t=seg.c_t)
-    return Leg(result=res, linkage=lk, centres=mc, F_on_pedal=load.on_pedal(q1b, foot),
-               segments=seg, options=opts, g=float(bike.g))
+                bike=bike, pedal=load, n_angles=n_angles, on_unreachable="mask",
+                keep_state=True)
+    st = res.state
+    return Leg(result=res, linkage=st.linkage, centres=st.centres, F_on_pedal=-st.loads.F_P,
+               segments=geometry(rider, bike, opts), options=opts, g=float(bike.g))
 
 
 def balance_residual(state: Leg) -> np.ndarray:

@@ -4,10 +4,10 @@ The thigh, shank and foot are built as an open chain in biorbd
 (``tests/model/engines/biorbd_chain.py``: pelvis at the hip with two translations, then
 hip, knee and ankle revolute joints, all about z) with the package's segment lengths,
 masses, centres of mass and inertias (``cyclimb.model.geometry``). The chain is driven by
-the package's joint kinematics (``kinematics.linkage``) and loaded by the package's pedal
-force (``dynamics.pedal_load``) at the engine's own pedal point; RBDL's inverse dynamics
-then gives generalised forces, compared with the joint moments of ``cyclimb.model.solve``
-and the hip force of ``dynamics.joint_loads``:
+the package's joint kinematics and loaded by the package's pedal force at the engine's own
+pedal point, both taken from the state ``solve(..., keep_state=True)`` returns; RBDL's
+inverse dynamics then gives generalised forces, compared with the joint moments of
+``cyclimb.model.solve`` and the hip force of ``dynamics.joint_loads``:
 
     tau = [F_Hx, F_Hy, -M_h, -M_k, -M_a]
 
@@ -41,9 +41,6 @@ from cyclimb.model import (  # noqa: E402
     bicycle,
     dynamics,
     geometry,
-    kinematics,
-    mass_centres,
-    printed,
     solve,
 )
 from cyclimb.model.params import (  # noqa: E402
@@ -103,29 +100,17 @@ def _chain(opts, directory):
 
 def package_state(opts, rpm, accel):
     """The package's solution for one condition: the ``solve`` result and the linkage,
-    centres of mass, pedal load and joint loads it is made from (1-D over crank angle)."""
-    rider, bike = thesis_rider(), thesis_bike()
+    centres of mass, pedal load and joint loads it is made from (``keep_state=True``,
+    1-D over crank angle). The kernel's moments (the default engine) must equal them."""
     res = solve(rpm, accel, SADDLE[opts.foot_reference], MU, model="consistent",
-                options=opts, n_angles=N_ANGLES)
-    seg = geometry(rider, bike, opts)
-    q1_dd = bicycle.crank_acceleration(accel, r_bw=bike.r_bw, T_wheel=bike.T_wheel,
-                                       T_cog=bike.T_cog)
-    lk = kinematics.linkage(res.q1, rpm_to_rad_s(rpm), q1_dd, l_c=bike.l_c, l_f=seg.l_f,
-                            l_s=seg.l_s, l_t=seg.l_t, l_x=bike.l_x, l_y=float(res.l_y),
-                            foot_reference=opts.foot_reference, knee_branch=opts.knee_branch)
-    mc = mass_centres.mass_centres(lk, c_f=seg.c_f, c_s=seg.c_s, c_t=seg.c_t)
-    F_P = dynamics.pedal_load(res.q1, accel, MU, F_R=bike.F_R,
-                              M_BR=bicycle.bicycle_rider_mass(bike.M_B, rider.M_R), g=bike.g,
-                              pedal_load=opts.pedal_load)
-    loads = dynamics.joint_loads(lk, mc, F_P, accel, g=bike.g,
-                                 travel_direction=opts.travel_direction, m_f=seg.m_f,
-                                 m_s=seg.m_s, m_t=seg.m_t, I_fcg=seg.I_fcg, I_scg=seg.I_scg,
-                                 I_tcg=seg.I_tcg)
-    # The state rebuilt here is the one solve() used: same moments to round-off.
+                options=opts, n_angles=N_ANGLES, keep_state=True)
+    kernel = solve(rpm, accel, SADDLE[opts.foot_reference], MU, model="consistent",
+                   options=opts, n_angles=N_ANGLES)
+    st = res.state
     for j in JOINTS:
-        np.testing.assert_allclose(getattr(loads, j).total, getattr(res, j).total, rtol=0,
-                                   atol=1e-12 * np.max(np.abs(res.hip.total)))
-    return res, lk, mc, F_P, loads
+        np.testing.assert_allclose(getattr(st.loads, j).total, getattr(kernel, j).total,
+                                   rtol=0, atol=1e-12 * np.max(np.abs(kernel.hip.total)))
+    return res, st.linkage, st.centres, st.loads.F_P, st.loads
 
 
 def _sign(opts):
@@ -282,14 +267,9 @@ def _printed_case(model, opts, rpm, accel, pedal_load):
     difference over the peak, and how far the engine's pedal point (the chain built from
     the printed angles) lies from the crank pedal [m]."""
     rider, bike = thesis_rider(), thesis_bike()
-    res = solve(rpm, accel, 75.0, 0.0, model="printed", options=opts, n_angles=N_ANGLES)
-    seg = geometry(rider, bike, opts)
-    q1_dd = bicycle.crank_acceleration(accel, r_bw=bike.r_bw, T_wheel=bike.T_wheel,
-                                       T_cog=bike.T_cog)
-    kin = printed.printed_kinematics(res.q1, rpm_to_rad_s(rpm), q1_dd, l_c=bike.l_c,
-                                     l_f=seg.l_f, l_s=seg.l_s, l_t=seg.l_t, l_x=bike.l_x,
-                                     l_y=float(res.l_y), knee_branch=opts.knee_branch,
-                                     quadratic_constant=opts.quadratic_constant)
+    res = solve(rpm, accel, 75.0, 0.0, model="printed", options=opts, n_angles=N_ANGLES,
+                keep_state=True)
+    kin = res.state.linkage  # the printed angles and rates the printed moments come from
     # printed q2 is from the horizontal, the direction pedal -> ankle (eq. 3.17): phi_f = q2
     mo = chain.motion(np.array([bike.l_x, float(res.l_y)]), kin.theta2, kin.theta1, kin.q2,
                       kin.theta2_d, kin.theta1_d, kin.q2_d, kin.theta2_dd, kin.theta1_dd,
