@@ -15,6 +15,7 @@ import re
 import numpy as np
 import pandas as pd
 
+from cyclimb.figures.report_figures import saddle_words
 from cyclimb.io.files import sha256
 
 from . import verdicts as vd
@@ -40,6 +41,13 @@ def status_words(status: str) -> str:
     if s == "reference_pending":
         return ("the published curve is not available (no digitised copy), so only the "
                 "model's is drawn")
+    m = re.fullmatch(r"substituted: (?:(\w+): )?(.*?)\s*\((E-[\w-]+)\)", s)
+    if m:  # "substituted: consistent: 99.4 % for 100 % (E-REACH)"
+        pairs = re.findall(r"([\d.]+) % for ([\d.]+) %", m.group(2))
+        said = "; ".join(saddle_words(float(t), float(c)).replace("saddle ", "drawn at ", 1)
+                         for c, t in pairs) or m.group(2)
+        return (f"{m.group(1)} model " if m.group(1) else "") + said + \
+            f" (erratum {m.group(3)})"
     head, _, rest = s.partition(":")
     return head.replace("_", " ") + (f":{rest}" if rest else "")
 
@@ -187,12 +195,15 @@ def profile_note(ctx: Context, family: str) -> list:
         sel = sel[np.isclose(sel["saddle_pct"], saddle_m)]
         if sel.empty:
             continue
+        computed = (float(sel["saddle_computed_pct"].iloc[0])
+                    if "saddle_computed_pct" in sel else saddle_m)
         for j in ("ankle", "knee", "hip"):
             wide = sel.pivot_table(index="crank_angle_deg", columns="cadence_rpm",
                                    values=f"{j}_Nm")
             spread = float((wide.max(axis=1) - wide.min(axis=1)).max())
             peak = float(wide.abs().max().max())
-            items.append(f"{model} model, {j} ({saddle_m:g} % saddle): the curves at "
+            items.append(f"{model.capitalize()} model, {j} "
+                         f"({saddle_words(saddle_m, computed)}): the curves at "
                          f"{wide.columns.min():g}-{wide.columns.max():g} rpm differ by at most "
                          f"{spread:.3g} N m, {100 * spread / peak:.2g} % of the peak.")
     if not items:
