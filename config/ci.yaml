@@ -17,10 +17,12 @@ sweep:
   friction_coeff: [0, 0.05]
 published:
   readings:
+    - {foot_reference: vertical, saddle_definition: hip_to_pedal, saddle_pct: 100}
     - {foot_reference: vertical, saddle_definition: vertical, saddle_pct: 80}
     - {foot_reference: horizontal, saddle_definition: vertical, saddle_pct: 50}
   cadence_rpm: {start: 30, stop: 200, step: 5}
   power_W: {start: 50, stop: 600, step: 50}
+  unstated_power_W: {start: 25, stop: 600, step: 25}
   crank_length_mm: {start: 150, stop: 190, step: 10}
   n_angles_work: 360
   kautz_cadence_rpm: 64

@@ -139,7 +139,18 @@ published:
   # (80 %; it reaches 82.89 %), and half L for the horizontal foot (issue 11: no section-4.6
   # height is reachable with it, max 54.82 %). The knee is put on the crank side of the
   # hip-ankle line (cyclimb.studies.published_study.crank_side_branch).
+  #
+  # First: the primary reading of data/validation_protocol.csv, the consistent model's
+  # default (foot from the vertical, Fig 3.8; saddle from the hip to the pedal surface,
+  # section 3.1.7) at the 100 % of the other pages (computed at 99.4 %, the nearest height
+  # the linkage closes at). The others are sensitivity: the same reading at section 4.6's
+  # 72, 75 and 80 %, then the four readings above. A height the linkage does not close at
+  # is computed at the nearest one it does.
   readings:
+    - {foot_reference: vertical, saddle_definition: hip_to_pedal, saddle_pct: 100}
+    - {foot_reference: vertical, saddle_definition: hip_to_pedal, saddle_pct: 72}
+    - {foot_reference: vertical, saddle_definition: hip_to_pedal, saddle_pct: 75}
+    - {foot_reference: vertical, saddle_definition: hip_to_pedal, saddle_pct: 80}
     - {foot_reference: vertical, saddle_definition: vertical, saddle_pct: 80}
     - {foot_reference: vertical, saddle_definition: hypotenuse, saddle_pct: 80}
     - {foot_reference: horizontal, saddle_definition: vertical, saddle_pct: 50}
@@ -150,6 +161,10 @@ published:
   # Mean crank power of the modelled leg [W]: issue 11 asks 100-600 W; from 50 W to hold
   # MacIntosh et al.'s 100 W (both legs) at half.
   power_W: {start: 50, stop: 600, step: 25}
+  # Mean crank powers of the modelled leg [W] at which a value whose source states no
+  # power is evaluated (data/validation_protocol.csv): the verdict is "undetermined: the
+  # source states no power", with the powers at which its rule would pass and fail.
+  unstated_power_W: {start: 25, stop: 600, step: 25}
   # Crank lengths for Hull & Gonzalez (1988) [mm]: around the thesis's 170 mm (Table 4.1 row 3).
   crank_length_mm: {start: 140, stop: 200, step: 5}
   # Crank angles per revolution for joint work (integrals of max(P, 0) need more than 72).

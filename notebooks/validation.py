@@ -57,6 +57,8 @@ friction_coeff = 0.0  # not given in the thesis
 # workflow/rules/validation.smk, rule measured_loads)
 measured_dir = "../results/validation/consistent"
 published_csv = "../data/published_values.csv"  # published values, quotes and rules
+# the primary comparison of each published value, declared before computing
+protocol_csv = "../data/validation_protocol.csv"
 # model values per published value, load and reading (rule published_study)
 model_values_csv = "../results/validation/consistent/published_model_values.csv"
 # optimum cadence against power (rule published_study)
@@ -93,21 +95,29 @@ checks = []
 
 # %% [markdown]
 # ## Published values beside the model
-# Verdicts by the rule written with each value: `reproduces`, `does not reproduce`,
-# `undetermined` (the model's optimum is at the edge of the grid searched and the accepted
-# range reaches past it), `not computed` (with the reason). Full table:
-# `published_values.csv`; one row per value: `published_summary.csv`.
+# One verdict per published value (values stated as one optimum share one), from the one
+# comparison `data/validation_protocol.csv` declared before computing: its primary reading
+# and load, at the study's stated power. Where the source states no power the verdict is
+# "undetermined: the source states no power", with the powers per leg at which the rule
+# would pass and fail. Analogues (EMG, muscle stress) are counted apart. Every value under
+# every load, reading and power: `published_values.csv`; one row per verdict:
+# `published_summary.csv`; every other load and reading, and whether it flips the
+# verdict: `published_sensitivity.csv`.
 
 # %%
 pub = published.load_published(published_csv)
+protocol = published.load_protocol(protocol_csv, pub)
 values = published.compare(pub, pd.read_csv(model_values_csv))
 io.write_csv(values, out / "published_values.csv")
-summary = published.summary(values)
+summary = published.primary(values, protocol)
 io.write_csv(summary, out / "published_summary.csv")
-n_rep = int((values["verdict"] == "reproduces").sum())
-checks.append(("published_values", "ok", f"{n_rep} of {len(values)} (value, load, reading) "
-               f"pairs reproduce the published value by its rule"))
-summary.head(30)
+sensitivity = published.sensitivity(values, protocol)
+io.write_csv(sensitivity, out / "published_sensitivity.csv")
+same, analogue = (published.headline_counts(summary, k) for k in published.COMPARISON_KINDS)
+checks.append(("published_values", "ok", "primary comparison, same quantity: "
+               + ", ".join(f"{n} {w}" for w, n in same.items()) + "; analogues: "
+               + ", ".join(f"{n} {w}" for w, n in analogue.items())))
+summary[["verdict_unit", "comparison_kind", "power", "model_value", "verdict"]]
 
 # %% [markdown]
 # **fig8_01**: cadence of least knee, hip and summed average against the modelled leg's mean

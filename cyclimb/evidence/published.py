@@ -254,25 +254,282 @@ def _cell(value, location, verdict_) -> str:
     return text + ("*" if verdict_ == "reproduces" else "")
 
 
-def summary(comparison: pd.DataFrame, *, saddle_definition: str = "vertical") -> pd.DataFrame:
-    """One row per published value, for reading: the published value (a band as low-high),
-    the model value per load and foot reading at ``saddle_definition`` (``>=``/``<=``: an
-    optimum at the grid's edge; ``(c)``: conditional on the other variable's grid edge;
-    ``*``: reproduces; ``n.c.``: not computed), and how many
-    (load, reading) pairs of all reproduce it."""
-    one = comparison[comparison["saddle_definition"] == saddle_definition]
-    one = one.assign(column=one["load"] + ", " + one["foot_reference"] + " foot",
-                     shown=[_cell(v, loc, ver) for v, loc, ver in
-                            zip(one["model_value"], one["location"].fillna("interior"),
-                                one["verdict"], strict=True)])
-    wide = one.pivot_table(index="id", columns="column", values="shown", aggfunc="first",
-                           sort=False)
-    counts = comparison.groupby("id", sort=False)["verdict"].agg(
-        reproduced=lambda s: f"{int((s == 'reproduces').sum())} of {len(s)}")
-    pub = comparison.drop_duplicates("id").set_index("id")
-    shown = [f"{lo:g}-{hi:g}" if lo != hi else f"{v:g}" for v, lo, hi in
-             zip(pub["published_value"], pub["published_low"], pub["published_high"],
-                 strict=True)]
-    out = pd.DataFrame({"quantity": pub["quantity"], "published": shown, "unit": pub["unit"]},
-                       index=pub.index)
-    return out.join(wide).join(counts).reset_index()
+# -- the declared protocol: one primary comparison per published value ---------------------
+
+PROTOCOL_COLUMNS = ("id", "verdict_unit", "comparison_kind", "comparison_kind_reason",
+                    "primary_foot_reference", "primary_saddle_definition",
+                    "primary_saddle_pct", "reading_reason", "primary_load",
+                    "primary_power_W", "primary_cadence_rpm", "power_status", "load_reason")
+COMPARISON_KINDS = ("same quantity", "analogue")
+POWER_STATUS = ("stated", "not stated")
+#: Verdict of a value whose source states no power (the rule is still evaluated over a band).
+NO_POWER = "undetermined: the source states no power"
+#: The three words of the headline counts; ``not computed`` counts as undetermined.
+HEADLINE = ("reproduces", "does not reproduce", "undetermined")
+FOOT_WORDS = {"vertical": "foot angle from the vertical (Fig 3.8)",
+              "horizontal": "foot angle from the horizontal (eq. 3.17)"}
+SADDLE_WORDS = {"hip_to_pedal": "hip to pedal surface (section 3.1.7)",
+                "vertical": "vertical hip height (Table 4.1)",
+                "hypotenuse": "hip to crank axis (section 3.1.7)"}
+LOAD_WORDS = {"thesis": "thesis load scaled to the power", "thesis_500N": "thesis 500 N",
+              "park_caldwell": "Park and Caldwell, scaled", "kautz_low": "Kautz et al. low, "
+              "scaled", "kautz_high": "Kautz et al. high, scaled"}
+
+
+def load_protocol(path: str | Path | None = None,
+                  published: pd.DataFrame | None = None) -> pd.DataFrame:
+    """Read and check ``validation_protocol.csv`` (columns in ``data/validation_README.md``).
+
+    Raises
+    ------
+    PublishedValuesError
+        Naming the row and column of the first problem: a missing column or required cell,
+        an unknown comparison kind or power status, a power given where it is "not stated"
+        (or missing where "stated"), rows of one verdict unit that disagree on the kind or
+        the power, or ids that are not exactly those of ``published`` (when given).
+    """
+    path = Path(path) if path is not None else data_dir() / "validation_protocol.csv"
+    df = pd.read_csv(path, dtype=str, keep_default_na=False)
+    missing = [c for c in PROTOCOL_COLUMNS if c not in df.columns]
+    if missing:
+        raise PublishedValuesError(f"{path.name}: missing column(s) {missing}")
+
+    def fail(i, col, problem):
+        return PublishedValuesError(f"{path.name} row {i + 2} ({df['id'].iloc[i]}), column "
+                                    f"{col!r}: {problem}")
+
+    for i, rec in enumerate(df.to_dict(orient="records")):
+        for col in PROTOCOL_COLUMNS:
+            if col not in ("primary_power_W", "primary_cadence_rpm") and not rec[col].strip():
+                raise fail(i, col, "empty")
+        if rec["comparison_kind"] not in COMPARISON_KINDS:
+            raise fail(i, "comparison_kind", f"{rec['comparison_kind']!r} not one of "
+                                             f"{COMPARISON_KINDS}")
+        if rec["power_status"] not in POWER_STATUS:
+            raise fail(i, "power_status", f"{rec['power_status']!r} not one of {POWER_STATUS}")
+        if (rec["power_status"] == "stated") != bool(rec["primary_power_W"].strip()):
+            raise fail(i, "primary_power_W", "give the power exactly where it is 'stated'")
+    for unit, g in df.groupby("verdict_unit"):
+        for col in ("comparison_kind", "power_status", "primary_power_W"):
+            if g[col].nunique() > 1:
+                raise PublishedValuesError(f"{path.name}: verdict unit {unit!r} mixes "
+                                           f"{col} values {sorted(g[col].unique())}")
+    if df["id"].duplicated().any():
+        raise PublishedValuesError(f"{path.name}: duplicate id "
+                                   f"{df['id'][df['id'].duplicated()].iloc[0]!r}")
+    if published is not None and set(df["id"]) != set(published["id"]):
+        raise PublishedValuesError(
+            f"{path.name}: ids differ from published_values.csv: missing "
+            f"{sorted(set(published['id']) - set(df['id']))}, extra "
+            f"{sorted(set(df['id']) - set(published['id']))}")
+    for col in ("primary_saddle_pct", "primary_power_W", "primary_cadence_rpm"):
+        df[col] = pd.to_numeric(df[col].replace("", np.nan))
+    return df
+
+
+def reading_words(foot_reference: str, saddle_definition: str, saddle_pct: float,
+                  requested_pct: float | None = None) -> str:
+    """A reading in words, e.g. 'foot angle from the vertical (Fig 3.8), hip to pedal
+    surface (section 3.1.7) at 100 % (computed at 99.4 %)'."""
+    at = f"{saddle_pct:g} %"
+    if requested_pct is not None and np.isfinite(requested_pct) and requested_pct != saddle_pct:
+        at = f"{requested_pct:g} % (computed at {saddle_pct:g} %)"
+    return (f"{FOOT_WORDS.get(foot_reference, foot_reference)}, "
+            f"{SADDLE_WORDS.get(saddle_definition, saddle_definition)} at {at}")
+
+
+def joint_verdict(verdicts) -> str:
+    """One verdict for values stated as one optimum: reproduces only if every one does;
+    does not reproduce if any does not; else not computed if any is, else undetermined."""
+    v = list(verdicts)
+    if all(x == "reproduces" for x in v):
+        return "reproduces"
+    if any(x == "does not reproduce" for x in v):
+        return "does not reproduce"
+    if any(x == "not computed" for x in v):
+        return "not computed"
+    return "undetermined"
+
+
+def power_runs(powers, ok) -> str:
+    """Grid powers where ``ok`` holds, as runs: '25-150, 300 W'; 'none' if none."""
+    P = np.asarray(powers, dtype=float)
+    ok = np.asarray(ok, dtype=bool)
+    order = np.argsort(P)
+    P, ok = P[order], ok[order]
+    runs, start = [], None
+    for i in range(len(P)):
+        if ok[i] and start is None:
+            start = i
+        if start is not None and (i == len(P) - 1 or not ok[i + 1]):
+            runs.append(f"{P[start]:g}" if start == i else f"{P[start]:g}-{P[i]:g}")
+            start = None
+    return ", ".join(runs) + " W" if runs else "none"
+
+
+def _with_reading_key(comparison: pd.DataFrame) -> pd.DataFrame:
+    req = comparison.get("saddle_requested_pct", comparison["saddle_pct"])
+    req = pd.to_numeric(req).fillna(comparison["saddle_pct"])
+    return comparison.assign(_req=req, power_role=comparison.get(
+        "power_role", pd.Series("stated", index=comparison.index)).fillna("stated"))
+
+
+def _unit_rows(comparison: pd.DataFrame, protocol: pd.DataFrame):
+    """(unit, its protocol rows, its comparison rows) in protocol order."""
+    for unit, prot in protocol.groupby("verdict_unit", sort=False):
+        yield unit, prot, comparison[comparison["id"].isin(prot["id"])]
+
+
+def _value_text(g: pd.DataFrame) -> str:
+    """Model value(s) of one (load, reading, power) of a unit: '>=200 rpm' or
+    '170 mm, 100 rpm'; 'n.c.' where not computed."""
+    out = []
+    for rec in g.to_dict(orient="records"):
+        loc = rec.get("location") if isinstance(rec.get("location"), str) else "interior"
+        out.append(_cell(float(rec["model_value"]), loc, "").rstrip("*")
+                   + ("" if not np.isfinite(rec["model_value"]) else f" {rec['unit']}"))
+    return ", ".join(out)
+
+
+def _verdict_at(g: pd.DataFrame) -> tuple[str, str]:
+    """Verdict and why of one unit at one (load, reading, power)."""
+    if len(g) == 1:
+        return str(g["verdict"].iloc[0]), str(g["why"].iloc[0])
+    why = "; ".join(f"{i}: {v} ({w})" for i, v, w in zip(g["id"], g["verdict"], g["why"],
+                                                         strict=True))
+    return joint_verdict(g["verdict"]), "one optimum, judged jointly: " + why
+
+
+def _published_text(g: pd.DataFrame) -> str:
+    pub = g.drop_duplicates("id")
+    return ", ".join((f"{lo:g}-{hi:g}" if lo != hi else f"{v:g}") + f" {u}" for v, lo, hi, u in
+                     zip(pub["published_value"], pub["published_low"], pub["published_high"],
+                         pub["unit"], strict=True))
+
+
+def _band(g: pd.DataFrame) -> tuple[str, str, str]:
+    """Powers at which a unit would pass, fail, and stay undecided over its band rows."""
+    per = [(P, _verdict_at(x)[0]) for P, x in g.groupby("model_power_W", sort=True)]
+    P = [p for p, _ in per]
+    v = [x for _, x in per]
+    return (power_runs(P, [x == "reproduces" for x in v]),
+            power_runs(P, [x == "does not reproduce" for x in v]),
+            power_runs(P, [x not in ("reproduces", "does not reproduce") for x in v]))
+
+
+def _select(rows: pd.DataFrame, foot, saddle_def, req_pct, load) -> pd.DataFrame:
+    return rows[(rows["foot_reference"] == foot) & (rows["saddle_definition"] == saddle_def)
+                & np.isclose(rows["_req"].astype(float), float(req_pct))
+                & (rows["load"] == load)]
+
+
+def primary(comparison: pd.DataFrame, protocol: pd.DataFrame) -> pd.DataFrame:
+    """One row per verdict unit: the primary comparison of ``validation_protocol.csv``.
+
+    Parameters
+    ----------
+    comparison : DataFrame
+        :func:`compare` (columns ``power_role``, ``saddle_requested_pct`` where the study
+        wrote them).
+    protocol : DataFrame
+        :func:`load_protocol`.
+
+    Returns
+    -------
+    DataFrame
+        ``verdict_unit, ids, quantity, comparison_kind, published, reading, load, power,
+        model_value, verdict, why, passes_at_W, fails_at_W`` (the last two: where the
+        source states no power, the powers per leg at which the rule would pass and fail;
+        else empty). A source that states no power gets :data:`NO_POWER`; a primary
+        comparison the study did not compute gets ``not computed``.
+    """
+    comp = _with_reading_key(comparison)
+    rows = []
+    for unit, prot, g in _unit_rows(comp, protocol):
+        p = prot.iloc[0]
+        sel = _select(g, p["primary_foot_reference"], p["primary_saddle_definition"],
+                      p["primary_saddle_pct"], p["primary_load"])
+        stated = p["power_status"] == "stated"
+        sel = sel[sel["power_role"] == ("stated" if stated else "band")]
+        computed = sel["saddle_pct"].iloc[0] if len(sel) else np.nan
+        row = {"verdict_unit": unit, "ids": ", ".join(prot["id"]),
+               "quantity": "; ".join(dict.fromkeys(g["quantity"])) if len(g) else "",
+               "comparison_kind": p["comparison_kind"],
+               "published": _published_text(g) if len(g) else "",
+               "reading": reading_words(p["primary_foot_reference"],
+                                        p["primary_saddle_definition"],
+                                        computed if np.isfinite(computed) else
+                                        p["primary_saddle_pct"], p["primary_saddle_pct"]),
+               "load": LOAD_WORDS.get(p["primary_load"], p["primary_load"]),
+               "power": (f"{p['primary_power_W']:g} W per leg" if stated else
+                         "not stated"),
+               "model_value": "", "verdict": "", "why": "", "passes_at_W": "",
+               "fails_at_W": ""}
+        if sel.empty:
+            row.update(verdict="not computed", why="the study computed no value under the "
+                       "primary reading and load")
+        elif stated:
+            row["model_value"] = _value_text(sel)
+            row["verdict"], row["why"] = _verdict_at(sel)
+        else:
+            passes, fails, neither = _band(sel)
+            P = sel["model_power_W"].astype(float)
+            row.update(verdict=NO_POWER, passes_at_W=passes, fails_at_W=fails,
+                       why=(f"over {P.min():g}-{P.max():g} W per leg the rule would pass at "
+                            f"{passes} and fail at {fails}"
+                            + (f" (undecided at {neither})" if neither != "none" else "")))
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def headline_counts(primary_table: pd.DataFrame, kind: str = "same quantity") -> dict:
+    """Verdict units of ``kind`` per headline word (``not computed`` and every
+    ``undetermined: ...`` count as undetermined)."""
+    sel = primary_table[primary_table["comparison_kind"] == kind]["verdict"].astype(str)
+    word = sel.where(sel.isin(HEADLINE[:2]), "undetermined")
+    return {w: int((word == w).sum()) for w in HEADLINE}
+
+
+def sensitivity(comparison: pd.DataFrame, protocol: pd.DataFrame) -> pd.DataFrame:
+    """Every other load, reading and power of each verdict unit, and whether it flips.
+
+    One row per unit and (load, reading) at the study's stated power, or, where the source
+    states none, at the reference power (``power_role == 'reference'``, 569.7 W) with the
+    powers of the band at which that load and reading would pass. ``flips``: the verdict is
+    decided (reproduces or does not reproduce) and differs from the primary verdict.
+    """
+    comp = _with_reading_key(comparison)
+    prim = primary(comparison, protocol).set_index("verdict_unit")
+    rows = []
+    for unit, prot, g in _unit_rows(comp, protocol):
+        p = prot.iloc[0]
+        stated = p["power_status"] == "stated"
+        alt = g[g["power_role"].isin(["stated", "as specified"] if stated else
+                                     ["reference", "as specified"])]
+        keys = ["load", "foot_reference", "saddle_definition", "_req", "model_power_W"]
+        for key, x in alt.groupby(keys, sort=False, dropna=False):
+            load, foot, sdef, req, P = key
+            is_primary = (stated and load == p["primary_load"] and foot ==
+                          p["primary_foot_reference"] and sdef == p["primary_saddle_definition"]
+                          and np.isclose(req, p["primary_saddle_pct"]))
+            if is_primary:
+                continue
+            v, why = _verdict_at(x)
+            passes = ""
+            if not stated:
+                band = g[(g["power_role"] == "band") & (g["load"] == load)
+                         & (g["foot_reference"] == foot) & (g["saddle_definition"] == sdef)
+                         & np.isclose(g["_req"].astype(float), req)]
+                passes = _band(band)[0] if len(band) else ""
+            pv = str(prim.loc[unit, "verdict"])
+            rows.append({"verdict_unit": unit, "comparison_kind": p["comparison_kind"],
+                         "load": LOAD_WORDS.get(load, load),
+                         "reading": reading_words(foot, sdef, float(x["saddle_pct"].iloc[0]),
+                                                  req),
+                         "power": ("as specified (500 N)" if not np.isfinite(P) else
+                                   f"{P:g} W per leg" + ("" if stated else
+                                                         " (reference, not stated)")),
+                         "model_value": _value_text(x), "verdict": v, "why": why,
+                         "passes_at_W": passes, "primary_verdict": pv,
+                         "flips": v in HEADLINE[:2] and v != pv})
+    return pd.DataFrame(rows)

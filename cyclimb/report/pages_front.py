@@ -28,6 +28,7 @@ from .blocks import (
     ref,
     table,
 )
+from .pages_results import published_counts
 
 #: Claims behind the headline findings (ids of ``data/claims.csv``).
 OPTIMUM_CLAIMS = ("C4.5-02", "C4.5-03", "C4.5-06")  # knee at 50 rpm, hip at 64, optimum
@@ -174,6 +175,13 @@ def subjects_finding(ctx: Context) -> list | None:
             ref("statistics", "Statistics.")]
 
 
+def published_finding(ctx: Context) -> list | None:
+    """The validation headline: primary comparisons only, analogues apart."""
+    counts = published_counts(ctx)
+    return None if counts is None else [f"Published values: {counts} ",
+                                        ref("sec-published-values", "Validation.")]
+
+
 def headline_figure(ctx: Context) -> dict:
     cond = ctx.csv("results/report/headline_conditions.csv")
     where = ""
@@ -273,7 +281,7 @@ def summary_page(ctx: Context) -> dict:
         balance_finding(ctx), reach_finding(ctx),
         optimum_finding(ctx, claims, models) if claims is not None else None,
         saddle_finding(claims, models) if claims is not None else None,
-        subjects_finding(ctx)) if f]
+        published_finding(ctx), subjects_finding(ctx)) if f]
     blocks.append(headline_figure(ctx))  # on the first screen, under the verdict
     blocks += headline_evidence(ctx, claims, models)
     if findings:

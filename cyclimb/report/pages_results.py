@@ -39,32 +39,72 @@ PUBLISHED_LIMITS = (
     "measured loads are averages of other riders on other bicycles, applied to the Table "
     "4.1 rider.")
 VERDICT_WORDS = (
-    ("reproduces", "the model value satisfies the rule written with the published value"),
+    ("reproduces", "under the declared primary reading and load, at the study's stated power, "
+                   "the model value satisfies the rule written with the published value"),
     ("does not reproduce", "it does not, or the model's optimum lies beyond the edge of the "
                            "grid searched, away from the accepted range"),
     ("undetermined", "the model's optimum is at the grid's edge and the accepted range "
-                     "reaches past it"),
-    ("not computed", "the model gives no value (the reason is in the table)"))
+                     "reaches past it, or the model gives no value"),
+    ("undetermined: the source states no power", "no power decides it; the table gives the "
+                                                 "powers per leg at which the rule would "
+                                                 "pass and fail"),
+    ("analogue", "the source measured what the model does not compute (muscle activity, "
+                 "muscle stress): counted apart, never in the validation count"))
+
+PRIMARY_COLUMNS = {"quantity": "value", "comparison_kind": "comparison", "published":
+                   "published", "power": "power", "model_value": "model", "verdict": "verdict",
+                   "passes_at_W": "would pass at", "fails_at_W": "would fail at"}
+
+
+def _count_words(counts: dict) -> str:
+    return ", ".join(f"{n} {w}" for w, n in counts.items())
+
+
+def _counts(summ: pd.DataFrame, kind: str) -> dict:
+    sel = summ[summ["comparison_kind"] == kind]["verdict"].astype(str)
+    word = sel.where(sel.isin(["reproduces", "does not reproduce"]), "undetermined")
+    return {w: int((word == w).sum()) for w in ("reproduces", "does not reproduce",
+                                                 "undetermined")}
 
 
 def published_counts(ctx: Context, model: str = "consistent") -> str | None:
-    full = ctx.csv(f"results/validation/{model}/published_values.csv")
-    if full is None:
+    """The validation headline: primary comparisons of the same quantity only; analogues
+    counted apart (``published_summary.csv``)."""
+    summ = ctx.csv(f"results/validation/{model}/published_summary.csv")
+    if summ is None or "comparison_kind" not in summ:
         return None
-    n, k = len(full), int((full["verdict"] == "reproduces").sum())
-    ids = full.groupby("id")["verdict"].apply(lambda v: (v == "reproduces").any())
-    return (f"Of {n} comparisons of {len(ids)} published values (each under every load and "
-            f"reading of the {model} model), {k} reproduce the published value by the rule "
-            f"written before the model was run; {int(ids.sum())} of the {len(ids)} values are "
-            "reproduced under at least one load and reading.")
+    same, analogue = _counts(summ, "same quantity"), _counts(summ, "analogue")
+    n_same, n_an = sum(same.values()), sum(analogue.values())
+    nopower = int(summ["verdict"].astype(str).str.contains("states no power").sum())
+    return (f"Of {n_same} published values that state a quantity the {model} model computes, "
+            f"judged once each by the comparison declared before computing, {same['reproduces']}"
+            f" reproduce, {same['does not reproduce']} do not and {same['undetermined']} "
+            f"cannot be decided ({nopower} of all values because their source states no "
+            f"power). Counted apart, the analogues (muscle activity or muscle stress against "
+            f"joint moments, {n_an} values): {_count_words(analogue)}.")
+
+
+def sensitivity_table(sens: pd.DataFrame) -> pd.DataFrame:
+    """Per verdict unit: how many other loads, readings and powers were run and how many
+    would flip its verdict to each word."""
+    rows = []
+    for unit, g in sens.groupby("verdict_unit", sort=False):
+        flips = g[g["flips"].astype(str) == "True"]
+        rows.append({"value": unit, "primary verdict": g["primary_verdict"].iloc[0],
+                     "other comparisons": len(g),
+                     "would reproduce": int((flips["verdict"] == "reproduces").sum()),
+                     "would not reproduce": int((flips["verdict"] == "does not reproduce")
+                                                .sum())})
+    return pd.DataFrame(rows)
 
 
 def published_blocks(ctx: Context, figures: pd.DataFrame, model: str = "consistent"):
     """Lead and closing note of the validation page: published values beside the model.
 
-    Lead: the counts (``published_values.csv``), fig8_01, the one-row-per-value table
-    (``published_summary.csv``), what the comparison can and cannot show, the verdict words.
-    Closing: each published value with the model's value per load and foot reading.
+    Lead: the primary-only counts (``published_summary.csv``), fig8_01, the one-row-per-
+    verdict table, the sensitivity counts (``published_sensitivity.csv``), what the
+    comparison can and cannot show, the verdict words. Closing: each published value with
+    its primary verdict and how many other comparisons would flip it.
     """
     base = f"results/validation/{model}"
     summ = ctx.csv(f"{base}/published_summary.csv")
@@ -75,28 +115,52 @@ def published_blocks(ctx: Context, figures: pd.DataFrame, model: str = "consiste
                             "they lead this page once the pipeline makes them."),
                 ctx.missing_block("Published values beside the model",
                                   f"{base}/published_summary.csv")], []
+    reading = "; ".join(dict.fromkeys(summ["reading"].astype(str)))
+    load = "; ".join(dict.fromkeys(summ["load"].astype(str)))
+    shown = summ[[c for c in PRIMARY_COLUMNS if c in summ]].rename(columns=PRIMARY_COLUMNS)
     lead += [
-        para(counts + " Values, quotes and rules: ",
-             ref("tab-published-values", "data/published_values.csv"), "."),
+        para(counts + f" Primary reading: {reading}; load: {load}, scaled to the study's "
+             "stated power per leg. Values, quotes and rules: ",
+             ref("tab-published-values", "data/published_values.csv"), "; the protocol: "
+             "data/validation_protocol.csv."),
         *figure_blocks(ctx, figures[(figures["figure"] == "fig8_01")
                                     & (figures["model"] == model)], None, []),
-        table(ctx, summ, "Published values and the model's (vertical saddle reading; columns: "
-              "load, foot reading; >= / <=: optimum at the grid's edge; (c): found where the "
-              "other variable's optimum is at its edge; *: reproduces; n.c.: not computed)",
+        table(ctx, shown, "Published values and the model's, one verdict each (primary "
+              "comparison; >= / <=: optimum at the grid's edge; (c): found where the other "
+              "variable's optimum is at its edge; n.c.: not computed)",
               label="tab-published-summary", source=f"{base}/published_summary.csv"),
-        para(PUBLISHED_LIMITS),
-        bullets([f"{w}: {d}" for w, d in VERDICT_WORDS]),
     ]
+    sens = ctx.csv(f"{base}/published_sensitivity.csv")
+    if sens is not None and len(sens):
+        n_flip = int((sens["flips"].astype(str) == "True").sum())
+        lead += [
+            para(f"Sensitivity, never the headline: {len(sens)} other comparisons (every "
+                 "other load and reading, and where no power is stated the 569.7 W that "
+                 f"earlier versions fixed); {n_flip} of them would give a decided verdict "
+                 "other than the primary one."),
+            table(ctx, sensitivity_table(sens), "Other loads, readings and powers: how many "
+                  "would flip each verdict", label="tab-published-sensitivity",
+                  source=f"{base}/published_sensitivity.csv")]
+    lead += [para(PUBLISHED_LIMITS), bullets([f"{w}: {d}" for w, d in VERDICT_WORDS])]
     closing = [heading("Closing note: each published value and the model's",
                        "sec-published-note")]
-    model_cols = [c for c in summ.columns
-                  if c not in ("id", "quantity", "published", "unit", "reproduced")]
+    flips = ({} if sens is None or not len(sens) else
+             sensitivity_table(sens).set_index("value"))
     items = []
     for rec in summ.to_dict(orient="records"):
-        vals = "; ".join(f"{c} {rec[c]}" for c in model_cols if not pd.isna(rec[c]))
-        items.append(f"{rec['quantity']}: published {rec['published']} {rec['unit']}; "
-                     f"model ({model}, vertical saddle reading) {vals} (reproduced in "
-                     f"{rec['reproduced']} load-reading pairs of all readings)")
+        text = (f"{rec['quantity']} ({rec['comparison_kind']}): published {rec['published']}; "
+                f"power {rec['power']}; ")
+        if isinstance(rec.get("model_value"), str) and rec["model_value"]:
+            text += f"model {rec['model_value']}; "
+        text += f"{rec['verdict']}"
+        if isinstance(rec.get("passes_at_W"), str) and rec["passes_at_W"]:
+            text += f" (would pass at {rec['passes_at_W']}, fail at {rec['fails_at_W']})"
+        if len(flips) and rec["verdict_unit"] in flips.index:
+            f = flips.loc[rec["verdict_unit"]]
+            text += (f"; of {f['other comparisons']} other comparisons, "
+                     f"{f['would reproduce']} would reproduce and {f['would not reproduce']} "
+                     "would not")
+        items.append(text + ".")
     closing.append(bullets(items))
     return lead, closing
 
@@ -130,13 +194,9 @@ def validation_page(ctx: Context, figures: pd.DataFrame) -> dict:
     lines = [x for x in (constant_power_line(ctx, m) for m in models) if x]
     status = ctx.csv("results/validation/consistent/status.csv")
     found = ["What was found. "]
-    full = ctx.csv("results/validation/consistent/published_values.csv")
-    if full is not None:
-        ids = full.groupby("id")["verdict"].apply(lambda v: (v == "reproduces").any())
-        found.append(f"Published values: {int(ids.sum())} of {len(ids)} reproduced under at "
-                     "least one load and reading of the consistent model ("
-                     f"{int((full['verdict'] == 'reproduces').sum())} of {len(full)} "
-                     "comparisons; below). ")
+    counts = published_counts(ctx)
+    if counts is not None:
+        found.append(f"Published values: {counts} ")
     found.append("Constant power: " + (" ".join(lines) if lines else "not built."))
     if status is not None:
         st = status.set_index("check")["status"]

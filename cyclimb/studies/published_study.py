@@ -40,12 +40,12 @@ from cyclimb.io import external
 from cyclimb.model import JOINTS, geometry, kinematics
 from cyclimb.model.params import Options, thesis_bike, thesis_rider, with_values
 from cyclimb.model.reach import hip_height
+from cyclimb.model.solver import reachable_saddle
 from cyclimb.studies import constant_power, joint_power, measured, sweeps
 from cyclimb.studies.scaled_loads import (
-    averages,
     force_scale,
+    load_family,
     scaled_load,
-    scaled_result,
     shape_power,
 )
 
@@ -63,14 +63,18 @@ class Reading:
     foot_reference : {'vertical', 'horizontal'}
     saddle_definition : {'vertical', 'hypotenuse', 'hip_to_pedal'}
     saddle_pct : float
-        Saddle height [% of l_f + l_s + l_t].
+        Saddle height computed [% of l_f + l_s + l_t].
     knee_branch : {'plus', 'minus'}
+    saddle_requested_pct : float
+        The height asked for [%]; ``saddle_pct`` is the nearest one the linkage closes at
+        (:meth:`cyclimb.model.reach.ReachRange.nearest`), equal where it closes.
     """
 
     foot_reference: str
     saddle_definition: str
     saddle_pct: float
     knee_branch: str
+    saddle_requested_pct: float = np.nan
 
     @property
     def label(self) -> str:
@@ -114,21 +118,36 @@ def crank_side_branch(*, foot_reference, saddle_definition, saddle_pct, rider=No
 def readings(model, specs, *, rider=None, bike=None) -> list[Reading]:
     """Readings from config entries ``{foot_reference, saddle_definition, saddle_pct}``.
 
+    A height the linkage does not close at is computed at the nearest one it closes at
+    (0.1 % grid; e.g. 100 % -> 99.4 % with the hip-to-pedal saddle, erratum E-REACH).
     consistent: knee branch on the crank side (:func:`crank_side_branch`). printed: only
     entries with the horizontal foot (fixed by its equations), with its default branch.
+
+    Raises
+    ------
+    ValueError
+        If the linkage closes at no height under an entry's reading.
     """
     out = []
     for s in specs:
+        if model == "printed" and s["foot_reference"] != "horizontal":
+            continue
+        opts = (Options(saddle_definition=s["saddle_definition"]) if model == "printed" else
+                Options(foot_reference=s["foot_reference"],
+                        saddle_definition=s["saddle_definition"])).resolve(model)
+        asked = float(s["saddle_pct"])
+        pct = reachable_saddle(model, opts, rider, bike).nearest(asked)
+        if not np.isfinite(pct):
+            raise ValueError(f"published.readings: the {model} linkage closes at no saddle "
+                             f"height with foot {s['foot_reference']}, saddle "
+                             f"{s['saddle_definition']}")
         if model == "printed":
-            if s["foot_reference"] != "horizontal":
-                continue
             branch = Options().resolve("printed").knee_branch
         else:
             branch = crank_side_branch(foot_reference=s["foot_reference"],
                                        saddle_definition=s["saddle_definition"],
-                                       saddle_pct=s["saddle_pct"], rider=rider, bike=bike)
-        out.append(Reading(s["foot_reference"], s["saddle_definition"], float(s["saddle_pct"]),
-                           branch))
+                                       saddle_pct=pct, rider=rider, bike=bike)
+        out.append(Reading(s["foot_reference"], s["saddle_definition"], pct, branch, asked))
     return out
 
 
@@ -240,12 +259,22 @@ def readings_table(model, rs, *, rider=None, bike=None) -> pd.DataFrame:
 
 
 def cadence_averages(model, spec: LoadSpec, reading: Reading, *, power, rpm, bike=None,
-                     n_angles=72) -> dict:
-    """Thesis averages [N m] over ``rpm`` at mean crank power ``power``, per joint and sum."""
+                     n_angles=72, cache=None) -> dict:
+    """Thesis averages [N m] over ``rpm`` at mean crank power ``power``, per joint and sum.
+
+    consistent: from the load's :class:`~cyclimb.studies.scaled_loads.LoadFamily` (two
+    solves per load, reading and crank length, kept in ``cache`` if a dict is given).
+    """
     if model == "consistent":
-        res = scaled_result(spec.load, power=power, rpm=rpm, saddle_pct=reading.saddle_pct,
-                            options=reading.options(model), bike=bike, n_angles=n_angles)
-        return averages(res)
+        l_c = float((bike or thesis_bike()).l_c)
+        key = ("family", spec.label, reading.label, l_c, len(rpm), float(rpm[0]),
+               float(rpm[-1]), n_angles)
+        cache = {} if cache is None else cache
+        if key not in cache:
+            cache[key] = load_family(spec.load, rpm=rpm, saddle_pct=reading.saddle_pct,
+                                     options=reading.options(model), bike=bike,
+                                     n_angles=n_angles)
+        return cache[key].averages(power)
     if spec.label != "thesis":
         raise ValueError("the printed model takes only the thesis load")
     c = constant_power.constant_power_curves(model, power=power, rpm=rpm,
@@ -260,16 +289,20 @@ def cadence_averages(model, spec: LoadSpec, reading: Reading, *, power, rpm, bik
 def _reading_cols(model, r: Reading, spec: LoadSpec):
     return {"model": model, "load": spec.label, "reading": r.label,
             "foot_reference": r.foot_reference, "saddle_definition": r.saddle_definition,
-            "saddle_pct": r.saddle_pct, "knee_branch": r.knee_branch}
+            "saddle_pct": r.saddle_pct, "saddle_requested_pct": r.saddle_requested_pct,
+            "knee_branch": r.knee_branch}
 
 
-def optimum_cadence_map(model, specs, rs, *, powers, rpm, n_angles=72) -> pd.DataFrame:
+def optimum_cadence_map(model, specs, rs, *, powers, rpm, n_angles=72,
+                        cache=None) -> pd.DataFrame:
     """Cadence minimising each thesis average (and their sum) against mean crank power."""
     rows = []
+    cache = {} if cache is None else cache
     for spec in (s for s in specs if s.scaled):
         for r in rs:
             for P in powers:
-                av = cadence_averages(model, spec, r, power=P, rpm=rpm, n_angles=n_angles)
+                av = cadence_averages(model, spec, r, power=P, rpm=rpm, n_angles=n_angles,
+                                      cache=cache)
                 for j in COST_JOINTS:
                     mn = constant_power.locate_minimum(rpm, av[j])
                     rows.append({**_reading_cols(model, r, spec), "power_W": float(P),
@@ -306,14 +339,15 @@ def band_powers(cadence_map: pd.DataFrame, *, cadences=(95.0, 100.0, 105.0)) -> 
     return pd.DataFrame(rows)
 
 
-def _optimum_2d(model, spec, r, *, power, rpm, crank_lengths_m, n_angles):
+def _optimum_2d(model, spec, r, *, power, rpm, crank_lengths_m, n_angles, cache=None):
     """(crank length, cadence) minimum of the summed averages; CadenceMinimum-like pairs."""
     bike = thesis_bike()
     best = np.full(len(crank_lengths_m), np.nan)
     minima = []
     for i, l_c in enumerate(crank_lengths_m):
         av = cadence_averages(model, spec, r, power=power, rpm=rpm,
-                              bike=with_values(bike, l_c=float(l_c)), n_angles=n_angles)
+                              bike=with_values(bike, l_c=float(l_c)), n_angles=n_angles,
+                              cache=cache)
         mn = constant_power.locate_minimum(rpm, av["sum"])
         minima.append(mn)
         best[i] = mn.value
@@ -341,54 +375,82 @@ def _row(rec, spec, r, model, value, location="interior", reason="", **extra):
             "location": location, "reason": reason, **extra}
 
 
+def study_powers(model, rec, unstated_powers) -> list[tuple[float, str]]:
+    """(mean crank power of the modelled leg [W], role) the row is computed at.
+
+    ``stated``: the row's ``model_power_W``. Where the source states none: ``band``, each
+    power of ``unstated_powers`` (consistent model; the powers at which the row's rule
+    would pass or fail), and ``reference``, P_ref = 569.7 W (500 N at 64 rpm), the power
+    earlier versions fixed (sensitivity; the printed model only this one).
+    """
+    if np.isfinite(rec["model_power_W"]):
+        return [(float(rec["model_power_W"]), "stated")]
+    band = [] if model != "consistent" else [(float(p), "band") for p in unstated_powers]
+    return [*band, (float(P_REF), "reference")]
+
+
 def model_values(model, published: pd.DataFrame, specs, rs, *, rpm, crank_lengths_m,
-                 n_angles=72, n_angles_work=360) -> pd.DataFrame:
-    """One model value per published id, applicable load and reading.
+                 n_angles=72, n_angles_work=360, unstated_powers=(), cache=None) -> pd.DataFrame:
+    """One model value per published id, applicable load, reading and power.
 
     ``published``: :func:`read_rows` (or :func:`cyclimb.evidence.published.load_published`).
-    Optimum rows use the scaled
-    loads at ``model_power_W`` (P_ref where empty); fixed-cadence rows also use
-    ``thesis_500N`` unscaled. ``location`` tells where an optimum is (``interior``,
-    ``lower_bound``, ``upper_bound``); ``reason`` why a value is NaN.
+    Optimum rows use the scaled loads at the powers of :func:`study_powers` (column
+    ``power_role``); fixed-cadence rows also use ``thesis_500N`` unscaled. ``location``
+    tells where an optimum is (``interior``, ``lower_bound``, ``upper_bound``); ``reason``
+    why a value is NaN.
     """
     rows = []
-    work_cache = {}
+    work_cache = {} if cache is None else cache
     for rec in published.to_dict(orient="records"):
-        q, grp = rec["model_quantity"], rec["joint_group"]
-        P = rec["model_power_W"] if np.isfinite(rec["model_power_W"]) else P_REF
-        fixed = np.isfinite(rec["model_cadence_rpm"])
-        for spec in specs:
-            if not spec.scaled and not fixed:
-                continue  # a fixed F_R cannot hold the power constant across cadences
-            for r in rs:
-                extra = {"model_power_W": (P if spec.scaled else np.nan),
-                         "model_cadence_rpm": rec["model_cadence_rpm"]}
-                if q == "optimum_cadence":
-                    av = cadence_averages(model, spec, r, power=P, rpm=rpm, n_angles=n_angles)
-                    mn = constant_power.locate_minimum(rpm, av[grp])
-                    rows.append(_row(rec, spec, r, model, mn.refined_rpm, mn.location,
-                                     "linkage not reachable" if mn.location == "undefined"
-                                     else "", **extra))
-                elif q in ("optimum_cadence_2d", "optimum_crank_length"):
-                    key = ("2d", spec.label, r.label, P)
-                    if key not in work_cache:
-                        work_cache[key] = _optimum_2d(model, spec, r, power=P, rpm=rpm,
-                                                      crank_lengths_m=crank_lengths_m,
-                                                      n_angles=n_angles)
-                    lc, cad = work_cache[key]
-                    mn = lc if q == "optimum_crank_length" else cad
-                    rows.append(_row(rec, spec, r, model, mn.refined_rpm, mn.location,
-                                     "linkage not reachable" if mn.location == "undefined"
-                                     else "", **extra))
-                elif model != "consistent":
-                    rows.append(_row(rec, spec, r, model, np.nan, "undefined",
-                                     "printed model: its moments fail the linkage's power "
-                                     "balance (errata E-BAL); joint powers are not defined",
-                                     **extra))
-                else:
-                    rows.append(_fixed_cadence_value(rec, spec, r, model, P, extra, work_cache,
-                                                     n_angles_work))
+        for P, role in study_powers(model, rec, unstated_powers):
+            rows += _values_at(model, rec, specs, rs, P, role, rpm=rpm,
+                               crank_lengths_m=crank_lengths_m, n_angles=n_angles,
+                               n_angles_work=n_angles_work, work_cache=work_cache)
     return pd.DataFrame(rows)
+
+
+def _values_at(model, rec, specs, rs, P, role, *, rpm, crank_lengths_m, n_angles,
+               n_angles_work, work_cache) -> list[dict]:
+    """The rows of :func:`model_values` for one published row at one power."""
+    rows = []
+    q, grp = rec["model_quantity"], rec["joint_group"]
+    fixed = np.isfinite(rec["model_cadence_rpm"])
+    for spec in specs:
+        if not spec.scaled and not fixed:
+            continue  # a fixed F_R cannot hold the power constant across cadences
+        if not spec.scaled and role == "band":
+            continue  # the unscaled 500 N has one power of its own
+        for r in rs:
+            extra = {"model_power_W": (P if spec.scaled else np.nan),
+                     "power_role": role if spec.scaled else "as specified",
+                     "model_cadence_rpm": rec["model_cadence_rpm"]}
+            if q == "optimum_cadence":
+                av = cadence_averages(model, spec, r, power=P, rpm=rpm, n_angles=n_angles,
+                                      cache=work_cache)
+                mn = constant_power.locate_minimum(rpm, av[grp])
+                rows.append(_row(rec, spec, r, model, mn.refined_rpm, mn.location,
+                                 "linkage not reachable" if mn.location == "undefined"
+                                 else "", **extra))
+            elif q in ("optimum_cadence_2d", "optimum_crank_length"):
+                key = ("2d", spec.label, r.label, P)
+                if key not in work_cache:
+                    work_cache[key] = _optimum_2d(model, spec, r, power=P, rpm=rpm,
+                                                  crank_lengths_m=crank_lengths_m,
+                                                  n_angles=n_angles, cache=work_cache)
+                lc, cad = work_cache[key]
+                mn = lc if q == "optimum_crank_length" else cad
+                rows.append(_row(rec, spec, r, model, mn.refined_rpm, mn.location,
+                                 "linkage not reachable" if mn.location == "undefined"
+                                 else "", **extra))
+            elif model != "consistent":
+                rows.append(_row(rec, spec, r, model, np.nan, "undefined",
+                                 "printed model: its moments fail the linkage's power "
+                                 "balance (errata E-BAL); joint powers are not defined",
+                                 **extra))
+            else:
+                rows.append(_fixed_cadence_value(rec, spec, r, model, P, extra, work_cache,
+                                                 n_angles_work))
+    return rows
 
 
 def _fixed_state(spec, r, P, rpm, n_angles) -> joint_power.Leg:
@@ -465,11 +527,13 @@ def run(model, settings: dict, *, published_csv, mirror="", n_angles=72) -> dict
     rpm = grid(settings["cadence_rpm"])
     specs, status = study_loads(model, mirror, kautz_cadence_rpm=settings["kautz_cadence_rpm"])
     rs = readings(model, settings["readings"])
+    cache = {}
     values = model_values(model, read_rows(published_csv), specs, rs, rpm=rpm,
                           crank_lengths_m=grid(settings["crank_length_mm"]) / 1e3,
-                          n_angles=n_angles, n_angles_work=settings["n_angles_work"])
+                          n_angles=n_angles, n_angles_work=settings["n_angles_work"],
+                          unstated_powers=grid(settings["unstated_power_W"]), cache=cache)
     cmap = optimum_cadence_map(model, specs, rs, powers=grid(settings["power_W"]), rpm=rpm,
-                               n_angles=n_angles)
+                               n_angles=n_angles, cache=cache)
     ew = settings["ericson_condition"]
     loads = loads_table(specs, kautz_cadence_rpm=settings["kautz_cadence_rpm"]).assign(
         status="; ".join(f"{c}: {s} ({r})" for c, s, r in status) or "thesis load only")

@@ -26,7 +26,7 @@ power is held to round-off. Glossary: ``P`` mean crank power of the one modelled
 
 from __future__ import annotations
 
-from dataclasses import fields, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -126,3 +126,60 @@ def averages(result: Result) -> dict:
     out = {j: result.mean_abs(j) for j in JOINTS}
     out["sum"] = out["ankle"] + out["knee"] + out["hip"]
     return out
+
+
+@dataclass(frozen=True)
+class LoadFamily:
+    """The moments under ``k`` x a load shape for every ``k`` at once (superposition).
+
+    ``M(k) = m0 + k (m1 - m0)`` per joint, with ``m0`` the moments under zero forces and
+    ``m1`` under the shape as given, over a grid of cadences; ``p1`` is the shape's mean
+    crank power at scale 1 [W] per cadence. :meth:`averages` gives the thesis averages at
+    any mean crank power from the two solves.
+
+    Attributes
+    ----------
+    rpm : ndarray, shape (n,)
+        Cadences [rpm].
+    m0, m1 : dict of ndarray, shape (n, n_angles)
+        Total joint moments [N m] per joint, at zero forces and at scale 1.
+    p1 : ndarray, shape (n,)
+        Mean crank power of the shape at scale 1 [W].
+    """
+
+    rpm: np.ndarray
+    m0: dict
+    m1: dict
+    p1: np.ndarray
+
+    def averages(self, power) -> dict:
+        """Thesis averages sum|M|/n [N m] per joint and ``'sum'`` at mean crank power
+        ``power`` [W] (scalar), per cadence; NaN where the linkage does not close."""
+        k = (float(power) / self.p1)[:, None]
+        out = {j: np.mean(np.abs(self.m0[j] + k * (self.m1[j] - self.m0[j])), axis=-1)
+               for j in JOINTS}
+        out["sum"] = out["ankle"] + out["knee"] + out["hip"]
+        return out
+
+
+def load_family(load: measured.MeasuredLoad, *, rpm, saddle_pct, options: Options | None = None,
+                rider=None, bike=None, n_angles=72) -> LoadFamily:
+    """:class:`LoadFamily` of ``load`` over the cadences ``rpm`` at one saddle height.
+
+    Raises
+    ------
+    ValueError
+        If the shape delivers no positive mean power at some cadence.
+    """
+    rpm = np.asarray(rpm, dtype=float)
+    p1 = np.asarray(shape_power(load, rpm, options=options, rider=rider, bike=bike,
+                                n_angles=n_angles), dtype=float)
+    if np.any(p1 <= 0):
+        raise ValueError(f"load {load.label!r} delivers no positive mean crank power "
+                         f"({np.min(p1):.3g} W at scale 1): it cannot be scaled to a power")
+    kw = dict(model="consistent", options=options, rider=rider, bike=bike, n_angles=n_angles,
+              on_unreachable="mask")
+    r1 = solve(rpm, 0.0, float(saddle_pct), 0.0, pedal=load, **kw)
+    r0 = solve(rpm, 0.0, float(saddle_pct), 0.0, pedal=scaled_load(load, 0.0), **kw)
+    return LoadFamily(rpm=rpm, m0={j: getattr(r0, j).total for j in JOINTS},
+                      m1={j: getattr(r1, j).total for j in JOINTS}, p1=p1)

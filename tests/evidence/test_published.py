@@ -1,6 +1,8 @@
 """Published values: the CSV's schema, the rule parser and the verdicts."""
 
 import csv
+import shutil
+import subprocess
 
 import numpy as np
 import pandas as pd
@@ -8,6 +10,8 @@ import pytest
 
 from cyclimb.evidence import published as pb
 from cyclimb.io import data_dir
+
+REPO = data_dir().parent
 
 
 @pytest.fixture(scope="module")
@@ -87,18 +91,6 @@ def test_compare_joins_and_judges(table):
     assert list(out["verdict"]) == ["does not reproduce", "reproduces", "not computed"]
     np.testing.assert_allclose(out["difference"][:2], [70.7, 9.9])
     assert out["why"].iloc[2] == "never flexor"
-    s = pb.summary(out).set_index("id")
-    assert set(s.index) == {"macintosh_2000_200W", "gregor_1985_knee_flexor_onset"}
-    assert s.loc["macintosh_2000_200W", "reproduced"] == "1 of 2"
-    assert s.loc["macintosh_2000_200W", "thesis, horizontal foot"] == "79.9*"  # reproduces
-    assert s.loc["macintosh_2000_200W", "thesis, vertical foot"] == "140.7"
-    assert s.loc["gregor_1985_knee_flexor_onset", "thesis, vertical foot"] == "n.c."
-    assert s.loc["macintosh_2000_200W", "published"] == "70"
-    band = pb.compare(table, mv.assign(id="hull_gonzalez_redfield_1988",
-                                       location=["upper_bound", "interior", "interior"],
-                                       model_value=[200.0, 99.0, 150.0]))
-    b = pb.summary(band).set_index("id").loc["hull_gonzalez_redfield_1988"]
-    assert b["published"] == "95-100" and b["thesis, vertical foot"] == ">=200"
     with pytest.raises(KeyError, match="not_a_row"):
         pb.compare(table, mv.assign(id="not_a_row"))
 
@@ -127,3 +119,156 @@ def _write(tmp_path, edit):
 def test_malformed_rows_are_named(tmp_path, edit, match):
     with pytest.raises(pb.PublishedValuesError, match=match):
         pb.load_published(_write(tmp_path, edit))
+
+
+# -- the declared protocol ------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def protocol(table):
+    return pb.load_protocol(published=table)
+
+
+def test_protocol_declares_every_value_once(protocol, table):
+    assert list(protocol["id"]) == list(table["id"])
+    assert set(protocol["comparison_kind"]) == set(pb.COMPARISON_KINDS)
+    # EMG and muscle stress are analogues; joint moments and joint powers the same quantity
+    kind = protocol.set_index("id")["comparison_kind"]
+    assert (kind[kind.index.str.startswith("macintosh")] == "analogue").all()
+    assert kind["hull_gonzalez_redfield_1988"] == "analogue"
+    assert (kind[kind.index.str.startswith("ericson")] == "same quantity").all()
+    # Hull & Gonzalez's crank length and cadence are one optimum, one verdict
+    units = protocol.set_index("id")["verdict_unit"]
+    assert units["hull_gonzalez_1988_crank_length"] == units["hull_gonzalez_1988_cadence"]
+    assert protocol["verdict_unit"].nunique() == len(protocol) - 1
+    # the power is stated exactly where the published row gives the model a power
+    stated = protocol.set_index("id")["power_status"] == "stated"
+    given = table.set_index("id")["model_power_W"].notna()
+    assert (stated == given).all()
+    # the primary reading is the consistent model's default reading
+    from cyclimb.model.params import CONSISTENT_DEFAULTS
+    assert (protocol["primary_foot_reference"] == CONSISTENT_DEFAULTS["foot_reference"][0]).all()
+    assert (protocol["primary_saddle_definition"]
+            == CONSISTENT_DEFAULTS["saddle_definition"][0]).all()
+
+
+def _git(*args):
+    return subprocess.run(["git", "-C", str(REPO), *args], capture_output=True, text=True,
+                          check=False)
+
+
+def test_protocol_committed_before_the_code_it_drives():
+    """data/validation_protocol.csv was first committed on its own, before any commit that
+    made the results code read it (the verdicts were declared before they were computed)."""
+    if shutil.which("git") is None or not (REPO / ".git").exists():
+        pytest.skip("no git history here (not a clone): the order of the protocol and the "
+                    "code cannot be read; data/validation_README.md states it")
+    if _git("rev-parse", "--is-shallow-repository").stdout.strip() == "true":
+        pytest.skip("a shallow clone holds only part of the history: fetch it all "
+                    "(git fetch --unshallow) to check the order of the protocol and the code")
+    added = _git("log", "--diff-filter=A", "--format=%H", "--",
+                 "data/validation_protocol.csv").stdout.split()
+    if not added:
+        pytest.skip("data/validation_protocol.csv is not committed yet")
+    first = added[-1]
+    files = _git("show", "--name-only", "--format=", first).stdout.split()
+    assert set(files) <= {"data/validation_protocol.csv", "data/validation_README.md"}, (
+        f"the protocol's first commit {first[:8]} also changes {files}")
+    code = ["cyclimb/evidence/published.py", "notebooks/validation.py"]
+    readers = _git("log", "--format=%H", "-S", "validation_protocol", "--", *code).stdout.split()
+    assert readers, "no commit makes the results code read the protocol"
+    for c in readers:
+        assert c != first
+        assert _git("merge-base", "--is-ancestor", first, c).returncode == 0, (
+            f"commit {c[:8]} reads the protocol but does not descend from its first "
+            f"commit {first[:8]}")
+
+
+def _comparison(table, rows):
+    """A constructed comparison: ``rows`` of (id, load, foot, saddle definition, requested
+    height, power, role, model value, location)."""
+    mv = pd.DataFrame([{"id": i, "load": ld, "reading": f"{f} {d} {h}", "foot_reference": f,
+                        "saddle_definition": d, "saddle_pct": 99.4 if h == 100 else h,
+                        "saddle_requested_pct": h, "model_power_W": P, "power_role": role,
+                        "model_value": v, "location": loc, "reason": ""}
+                       for i, ld, f, d, h, P, role, v, loc in rows])
+    return pb.compare(table, mv)
+
+
+PRIMARY = ("thesis", "vertical", "hip_to_pedal", 100)
+
+
+def test_primary_verdicts_one_per_unit(table, protocol):
+    rows = [("ericson_1986_share_knee_extensor", *PRIMARY, 60.0, "stated", 41.0, "interior"),
+            # another reading that would reproduce differently: sensitivity only
+            ("ericson_1986_share_hip_flexor", *PRIMARY, 60.0, "stated", 30.0, "interior"),
+            ("ericson_1986_share_hip_flexor", "thesis", "vertical", "vertical", 80, 60.0,
+             "stated", 5.0, "interior"),
+            # one optimum: crank length reproduces, cadence does not -> does not
+            ("hull_gonzalez_1988_crank_length", *PRIMARY, 100.0, "band", 172.0, "interior"),
+            ("hull_gonzalez_1988_cadence", *PRIMARY, 100.0, "band", 140.0, "interior"),
+            ("hull_gonzalez_1988_crank_length", *PRIMARY, 200.0, "band", 168.0, "interior"),
+            ("hull_gonzalez_1988_cadence", *PRIMARY, 200.0, "band", 95.0, "interior"),
+            ("hull_gonzalez_1988_crank_length", *PRIMARY, ps_ref(), "reference", 168.0,
+             "interior"),
+            ("hull_gonzalez_1988_cadence", *PRIMARY, ps_ref(), "reference", 95.0, "interior"),
+            ("macintosh_2000_200W", *PRIMARY, 100.0, "stated", 75.0, "interior")]
+    c = _comparison(table, rows)
+    p = pb.primary(c, protocol).set_index("verdict_unit")
+    assert p.loc["ericson_1986_share_knee_extensor", "verdict"] == "reproduces"  # 41 vs 39+-10
+    assert p.loc["ericson_1986_share_hip_flexor", "verdict"] == "does not reproduce"
+    hg = p.loc["hull_gonzalez_1988_optimum"]
+    # no power decides it, whatever the model gives at a fixed power
+    assert hg["verdict"] == pb.NO_POWER
+    assert hg["passes_at_W"] == "200 W" and hg["fails_at_W"] == "100 W"
+    assert p.loc["macintosh_2000_200W", "comparison_kind"] == "analogue"
+    assert "computed at 99.4 %" in p.loc["ericson_1986_share_knee_extensor", "reading"]
+    # a unit the study did not compute under the primary reading is not computed
+    assert p.loc["gregor_1985_knee_flexor_onset", "verdict"] == "not computed"
+    # the headline counts the same quantity only; analogues apart
+    same = pb.headline_counts(p.reset_index())
+    assert same["reproduces"] == 1 and same["does not reproduce"] == 1
+    assert same["undetermined"] == sum(
+        1 for u, k in zip(p.index, p["comparison_kind"], strict=True)
+        if k == "same quantity") - 2
+    assert pb.headline_counts(p.reset_index(), "analogue")["reproduces"] == 1
+    s = pb.sensitivity(c, protocol)
+    hf = s[s["verdict_unit"] == "ericson_1986_share_hip_flexor"]
+    assert len(hf) == 1 and hf["verdict"].iloc[0] == "reproduces" and hf["flips"].iloc[0]
+    # the old fixed power decided Hull & Gonzalez; now it is a sensitivity row
+    hgs = s[s["verdict_unit"] == "hull_gonzalez_1988_optimum"]
+    assert list(hgs["verdict"]) == ["reproduces"] and hgs["flips"].iloc[0]
+    assert hgs["passes_at_W"].iloc[0] == "200 W"
+    # the primary comparison itself is never a sensitivity row
+    assert not (s["verdict_unit"] == "ericson_1986_share_knee_extensor").any()
+
+
+def ps_ref():
+    return 500.0 * 0.17 * 2 * np.pi * 64 / 60
+
+
+def test_joint_verdict_and_power_runs():
+    assert pb.joint_verdict(["reproduces", "reproduces"]) == "reproduces"
+    assert pb.joint_verdict(["reproduces", "does not reproduce"]) == "does not reproduce"
+    assert pb.joint_verdict(["reproduces", "undetermined"]) == "undetermined"
+    assert pb.power_runs([25, 50, 75, 100, 125], [True, True, False, True, False]) == \
+        "25-50, 100 W"
+    assert pb.power_runs([25, 50], [False, False]) == "none"
+
+
+def test_protocol_errors_are_named(tmp_path):
+    src = data_dir() / "validation_protocol.csv"
+    rows = list(csv.DictReader(src.open(newline="", encoding="utf-8")))
+    for edit, match in ((lambda r: r[0].update(comparison_kind="similar"), "comparison_kind"),
+                        (lambda r: r[0].update(primary_power_W="100"), "primary_power_W"),
+                        (lambda r: r[4].update(comparison_kind="analogue"), "mixes")):
+        rs = [dict(r) for r in rows]
+        edit(rs)
+        out = tmp_path / "p.csv"
+        with out.open("w", newline="", encoding="utf-8") as fh:
+            w = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")
+            w.writeheader()
+            w.writerows(rs)
+        with pytest.raises(pb.PublishedValuesError, match=match):
+            pb.load_protocol(out)
+    with pytest.raises(pb.PublishedValuesError, match="ids differ"):
+        pb.load_protocol(src, pb.load_published().iloc[:-1])

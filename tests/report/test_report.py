@@ -518,18 +518,29 @@ def test_notdef_count_skips_image_pixels():
 
 
 def test_published_values_lead_and_closing_note(tmp_path):
-    """The validation page leads with the published-values table and fig8_01, and its
-    closing note lists each published value with the model's beside it (from the tables)."""
+    """The validation page leads with primary-only counts (analogues apart), fig8_01, one
+    verdict per value and the sensitivity counts; its closing note lists each value with
+    its verdict and how many other comparisons would flip it (from the tables)."""
     with (REPO_DIR / "data" / "figures.csv").open(newline="", encoding="utf-8") as fh:
         rows = [r for r in csv.DictReader(fh) if r["figure"] == "fig8_01"]
     (tmp_path / "data").mkdir()
     base = tmp_path / "results/validation/consistent"
-    _write(base / "published_summary.csv",
-           "id,quantity,published,unit,\"thesis, vertical foot\",reproduced\n"
-           "a,cadence of least knee moment,105,rpm,>=200,0 of 2\n"
-           "b,share of knee extensors,39,%,41.5*,1 of 2\n")
-    _write(base / "published_values.csv", "id,verdict\na,does not reproduce\n"
-           "a,does not reproduce\nb,reproduces\nb,does not reproduce\n")
+    cols = ("verdict_unit,ids,quantity,comparison_kind,published,reading,load,power,"
+            "model_value,verdict,why,passes_at_W,fails_at_W\n")
+    _write(base / "published_summary.csv", cols
+           + "a,a,cadence of least knee moment,same quantity,105 rpm,R,L,not stated,,"
+             "undetermined: the source states no power,w,75-100 W,\"25-50, 125-600 W\"\n"
+           + "b,b,share of knee extensors,same quantity,39 %,R,L,60 W per leg,41.5 %,"
+             "reproduces,w,,\n"
+           + "c,c,share of knee flexors,same quantity,10 %,R,L,60 W per leg,47 %,"
+             "does not reproduce,w,,\n"
+           + "d,d,cadence of least EMG,analogue,57 rpm,R,L,50 W per leg,97 rpm,"
+             "does not reproduce,w,,\n")
+    _write(base / "published_sensitivity.csv",
+           "verdict_unit,comparison_kind,load,reading,power,model_value,verdict,why,"
+           "passes_at_W,primary_verdict,flips\n"
+           "b,same quantity,L2,R2,60 W per leg,12 %,does not reproduce,w,,reproduces,True\n"
+           "b,same quantity,L3,R2,60 W per leg,40 %,reproduces,w,,reproduces,False\n")
     with (tmp_path / "data/figures.csv").open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")
         w.writeheader()
@@ -538,14 +549,18 @@ def test_published_values_lead_and_closing_note(tmp_path):
     lead, closing = report.published_blocks(ctx, report.figure_table(ctx))
     kinds = [b["kind"] for b in lead]
     assert kinds[:4] == ["heading", "para", "figure", "table"]
-    assert "Of 4 comparisons of 2 published values" in lead[1]["spans"][0]
-    assert "1 reproduce" in lead[1]["spans"][0] and "1 of the 2 values" in lead[1]["spans"][0]
+    text = lead[1]["spans"][0]
+    assert "Of 3 published values" in text and "1 reproduce, 1 do not and 1 cannot be decided" \
+        in text
+    assert "1 values): 0 reproduces, 1 does not reproduce, 0 undetermined" in text
     assert lead[2]["title"] == "Figure 8.1 (compendium)"
-    assert lead[3]["rows"][0][:5] == ["a", "cadence of least knee moment", "105", "rpm", ">=200"]
+    assert lead[3]["rows"][0][:3] == ["cadence of least knee moment", "same quantity", "105 rpm"]
+    assert "2 other comparisons" in " ".join(lead[4]["spans"]) and "1 of them" in " ".join(
+        lead[4]["spans"])
     items = [" ".join(i) for i in closing[1]["items"]]
-    assert items[0].startswith("cadence of least knee moment: published 105 rpm; model")
-    assert "thesis, vertical foot >=200" in items[0] and "0 of 2" in items[0]
-    assert "thesis, vertical foot 41.5*" in items[1]
+    assert items[0].startswith("cadence of least knee moment (same quantity): published 105")
+    assert "would pass at 75-100 W" in items[0]
+    assert "of 2 other comparisons, 0 would reproduce and 1 would not" in items[1]
     # without the tables the lead says what is not built, and there is no closing note
     lead, closing = report.published_blocks(report.Context(tmp_path / "empty"),
                                             report.figure_table(ctx))

@@ -95,3 +95,32 @@ def test_knee_side_matches_the_facing_direction():
         t = ps.readings_table("consistent", ps.readings("consistent", [spec]))
         assert t["rider_faces"].iloc[0] == ("+x" if spec["foot_reference"] == "vertical"
                                             else "-x")
+
+
+def test_unreachable_height_is_computed_at_the_nearest_one():
+    # hip to pedal surface closes the Table 4.1 linkage up to 99.46 %: 100 % -> 99.4 %
+    (r,) = ps.readings("consistent", [{"foot_reference": "vertical",
+                                       "saddle_definition": "hip_to_pedal",
+                                       "saddle_pct": 100.0}])
+    assert r.saddle_pct == pytest.approx(99.4) and r.saddle_requested_pct == 100.0
+    (r,) = ps.readings("consistent", [{"foot_reference": "vertical",
+                                       "saddle_definition": "hip_to_pedal",
+                                       "saddle_pct": 75.0}])
+    assert r.saddle_pct == r.saddle_requested_pct == 75.0
+
+
+def test_unstated_power_is_computed_over_the_band_and_at_p_ref():
+    pub = ps.read_rows(data_dir() / "published_values.csv")
+    pub = pub[pub["id"].isin(["redfield_hull_1986_knee", "macintosh_2000_100W"])]
+    rs = ps.readings("consistent", [{"foot_reference": "vertical",
+                                     "saddle_definition": "vertical", "saddle_pct": 75.0}])
+    mv = ps.model_values("consistent", pub, _thesis_specs(), rs,
+                         rpm=np.arange(40.0, 161.0, 2.0), crank_lengths_m=[0.17],
+                         unstated_powers=[50.0, 100.0, 400.0])
+    rh = mv[mv["id"] == "redfield_hull_1986_knee"].set_index("model_power_W")
+    assert list(rh["power_role"]) == ["band", "band", "band", "reference"]
+    np.testing.assert_allclose(rh.index, [50.0, 100.0, 400.0, ps.P_REF])
+    # the optimum moves with the power (inverse scaling of force with cadence)
+    assert rh["model_value"].iloc[0] < rh["model_value"].iloc[2]
+    mc = mv[mv["id"] == "macintosh_2000_100W"]
+    assert list(mc["power_role"]) == ["stated"] and (mc["model_power_W"] == 50.0).all()

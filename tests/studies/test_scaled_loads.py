@@ -73,3 +73,17 @@ def test_a_shape_without_positive_power_cannot_be_scaled():
     load = me.thesis_load(F_R=0.0)
     with pytest.raises(ValueError, match="no positive mean crank power"):
         sl.force_scale(load, power=100.0, rpm=60.0)
+
+
+def test_load_family_equals_solving_at_each_power():
+    # two solves give the averages at any power: k = P / P_shape, M = m0 + k (m1 - m0)
+    park = _load("park")
+    rpm = np.array([45.0, 80.0, 120.0])
+    fam = sl.load_family(park, rpm=rpm, saddle_pct=75.0)
+    for P in (40.0, 250.0):
+        want = sl.averages(sl.scaled_result(park, power=P, rpm=rpm, saddle_pct=75.0))
+        got = fam.averages(P)
+        for j in ("ankle", "knee", "hip", "sum"):
+            np.testing.assert_allclose(got[j], want[j], rtol=1e-12, atol=1e-9)
+    # and the averages do change with the power (a family that ignored it would fail)
+    assert np.all(np.abs(fam.averages(250.0)["knee"] - fam.averages(40.0)["knee"]) > 1.0)

@@ -45,6 +45,7 @@ READERS = {
     "data/table_summary_rows.csv": {"subjects", "report"},
     "data/external_sources.csv": {"measured_loads", "published_study", "report"},
     "data/published_values.csv": {"published_study", "validation", "report"},
+    "data/validation_protocol.csv": {"validation", "report"},
     "data/uncertainty_inputs.csv": {"uq_chunk", "uq_sobol", "uncertainty", "report"},
     "data/reference_curves/pending.csv": {"validation", *OVERLAYS},
     "data/reference_curves/schema.json": {"validation"},

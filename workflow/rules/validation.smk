@@ -11,6 +11,7 @@ VALIDATION_TABLES = [
     "reference_comparison",
     "published_values",
     "published_summary",
+    "published_sensitivity",
 ]
 
 EXTRA_TARGETS.extend(expand("results/validation/{model}/status.csv", model=MODELS))
@@ -112,6 +113,7 @@ rule validation:
         profiles="results/sweeps/{model}/profiles.csv",
         reach="results/sweeps/reach.csv",
         published="data/published_values.csv",
+        protocol="data/validation_protocol.csv",
         model_values="results/validation/{model}/published_model_values.csv",
         cadence_map="results/validation/{model}/optimum_cadence_vs_power.csv",
         bands="results/validation/{model}/optimum_cadence_bands.csv",
@@ -163,7 +165,8 @@ rule validation:
             "-p measured_dir {params.measured_dir:q} -p only '{params.only}' "
             "-p saddle_pct {params.saddle} -p accel_m_s2 {params.accel} "
             "-p friction_coeff {params.friction} "
-            "-p published_csv {input.published:q} -p model_values_csv {input.model_values:q} "
+            "-p published_csv {input.published:q} -p protocol_csv {input.protocol:q} "
+            "-p model_values_csv {input.model_values:q} "
             "-p cadence_map_csv {input.cadence_map:q} -p bands_csv {input.bands:q} "
             "-p formats {params.formats} > {log} 2>&1"
         )

@@ -188,8 +188,8 @@ properties:
   published:
     type: object
     additionalProperties: false
-    required: [readings, cadence_rpm, power_W, crank_length_mm, n_angles_work,
-               kautz_cadence_rpm, ericson_condition]
+    required: [readings, cadence_rpm, power_W, unstated_power_W, crank_length_mm,
+               n_angles_work, kautz_cadence_rpm, ericson_condition]
     properties:
       readings:
         type: array
@@ -200,10 +200,11 @@ properties:
           required: [foot_reference, saddle_definition, saddle_pct]
           properties:
             foot_reference: {enum: [vertical, horizontal]}
-            saddle_definition: {enum: [vertical, hypotenuse]}
+            saddle_definition: {enum: [vertical, hypotenuse, hip_to_pedal]}
             saddle_pct: {$ref: "#/definitions/saddle"}
       cadence_rpm: {$ref: "#/definitions/grid"}
       power_W: {$ref: "#/definitions/positive_grid"}
+      unstated_power_W: {$ref: "#/definitions/positive_grid"}
       crank_length_mm: {$ref: "#/definitions/positive_grid"}
       n_angles_work: {type: integer, minimum: 72, maximum: 3600}
       kautz_cadence_rpm: {$ref: "#/definitions/rpm"}
