@@ -468,7 +468,7 @@ def check(config: Mapping, *, figure_ids: Sequence[str] = (), root: str | Path =
     config_grid(config["sweep"]["cadence_rpm"])
     if "constant_power" in config:
         config_grid(config["constant_power"]["cadence_rpm"], "constant_power.cadence_rpm")
-    for name in ("cadence_rpm", "power_W", "crank_length_mm"):
+    for name in ("cadence_rpm", "power_W", "unstated_power_W", "crank_length_mm"):
         if name in config.get("published", {}):
             config_grid(config["published"][name], f"published.{name}")
     _check_figures(config, figure_ids)

@@ -271,7 +271,8 @@ FOOT_WORDS = {"vertical": "foot angle from the vertical (Fig 3.8)",
 SADDLE_WORDS = {"hip_to_pedal": "hip to pedal surface (section 3.1.7)",
                 "vertical": "vertical hip height (Table 4.1)",
                 "hypotenuse": "hip to crank axis (section 3.1.7)"}
-LOAD_WORDS = {"thesis": "thesis load scaled to the power", "thesis_500N": "thesis 500 N",
+LOAD_WORDS = {"thesis": "the thesis load, F_R tangent to the crank (eq. 3.1)",
+              "thesis_500N": "thesis 500 N",
               "park_caldwell": "Park and Caldwell, scaled", "kautz_low": "Kautz et al. low, "
               "scaled", "kautz_high": "Kautz et al. high, scaled"}
 

@@ -75,22 +75,26 @@ def published_counts(ctx: Context, model: str = "consistent") -> str | None:
         return None
     same, analogue = _counts(summ, "same quantity"), _counts(summ, "analogue")
     n_same, n_an = sum(same.values()), sum(analogue.values())
-    nopower = int(summ["verdict"].astype(str).str.contains("states no power").sum())
+    kinds = summ["comparison_kind"] == "same quantity"
+    nopower = int(summ["verdict"][kinds].astype(str).str.contains("states no power").sum())
     return (f"Of {n_same} published values that state a quantity the {model} model computes, "
             f"judged once each by the comparison declared before computing, {same['reproduces']}"
             f" reproduce, {same['does not reproduce']} do not and {same['undetermined']} "
-            f"cannot be decided ({nopower} of all values because their source states no "
-            f"power). Counted apart, the analogues (muscle activity or muscle stress against "
-            f"joint moments, {n_an} values): {_count_words(analogue)}.")
+            f"cannot be decided ({nopower} because their source states no power). Counted "
+            f"apart, the {n_an} analogues (muscle activity or muscle stress against joint "
+            f"moments): {_count_words(analogue)}.")
 
 
-def sensitivity_table(sens: pd.DataFrame) -> pd.DataFrame:
+def sensitivity_table(sens: pd.DataFrame, summ: pd.DataFrame | None = None) -> pd.DataFrame:
     """Per verdict unit: how many other loads, readings and powers were run and how many
-    would flip its verdict to each word."""
+    would flip its verdict to each word (the unit named by its quantity from ``summ``)."""
+    names = ({} if summ is None else
+             dict(zip(summ["verdict_unit"], summ["quantity"], strict=True)))
     rows = []
     for unit, g in sens.groupby("verdict_unit", sort=False):
         flips = g[g["flips"].astype(str) == "True"]
-        rows.append({"value": unit, "primary verdict": g["primary_verdict"].iloc[0],
+        rows.append({"value": names.get(unit, unit),
+                     "primary verdict": g["primary_verdict"].iloc[0],
                      "other comparisons": len(g),
                      "would reproduce": int((flips["verdict"] == "reproduces").sum()),
                      "would not reproduce": int((flips["verdict"] == "does not reproduce")
@@ -116,7 +120,7 @@ def published_blocks(ctx: Context, figures: pd.DataFrame, model: str = "consiste
                 ctx.missing_block("Published values beside the model",
                                   f"{base}/published_summary.csv")], []
     reading = "; ".join(dict.fromkeys(summ["reading"].astype(str)))
-    load = "; ".join(dict.fromkeys(summ["load"].astype(str)))
+    load = "; ".join(dict.fromkeys(summ["load"].astype(str)))  # one load: the protocol's
     shown = summ[[c for c in PRIMARY_COLUMNS if c in summ]].rename(columns=PRIMARY_COLUMNS)
     lead += [
         para(counts + f" Primary reading: {reading}; load: {load}, scaled to the study's "
@@ -138,14 +142,14 @@ def published_blocks(ctx: Context, figures: pd.DataFrame, model: str = "consiste
                  "other load and reading, and where no power is stated the 569.7 W that "
                  f"earlier versions fixed); {n_flip} of them would give a decided verdict "
                  "other than the primary one."),
-            table(ctx, sensitivity_table(sens), "Other loads, readings and powers: how many "
+            table(ctx, sensitivity_table(sens, summ), "Other loads, readings and powers: how many "
                   "would flip each verdict", label="tab-published-sensitivity",
                   source=f"{base}/published_sensitivity.csv")]
     lead += [para(PUBLISHED_LIMITS), bullets([f"{w}: {d}" for w, d in VERDICT_WORDS])]
     closing = [heading("Closing note: each published value and the model's",
                        "sec-published-note")]
     flips = ({} if sens is None or not len(sens) else
-             sensitivity_table(sens).set_index("value"))
+             sensitivity_table(sens).set_index("value"))  # keyed by verdict unit
     items = []
     for rec in summ.to_dict(orient="records"):
         text = (f"{rec['quantity']} ({rec['comparison_kind']}): published {rec['published']}; "
@@ -154,7 +158,8 @@ def published_blocks(ctx: Context, figures: pd.DataFrame, model: str = "consiste
             text += f"model {rec['model_value']}; "
         text += f"{rec['verdict']}"
         if isinstance(rec.get("passes_at_W"), str) and rec["passes_at_W"]:
-            text += f" (would pass at {rec['passes_at_W']}, fail at {rec['fails_at_W']})"
+            text += (f" (would pass at {rec['passes_at_W']}, fail at {rec['fails_at_W']})"
+                     .replace("at none", "at no power"))
         if len(flips) and rec["verdict_unit"] in flips.index:
             f = flips.loc[rec["verdict_unit"]]
             text += (f"; of {f['other comparisons']} other comparisons, "

@@ -552,7 +552,8 @@ def test_published_values_lead_and_closing_note(tmp_path):
     text = lead[1]["spans"][0]
     assert "Of 3 published values" in text and "1 reproduce, 1 do not and 1 cannot be decided" \
         in text
-    assert "1 values): 0 reproduces, 1 does not reproduce, 0 undetermined" in text
+    assert "the 1 analogues (muscle activity or muscle stress against joint moments): 0 " \
+        "reproduces, 1 does not reproduce, 0 undetermined" in text
     assert lead[2]["title"] == "Figure 8.1 (compendium)"
     assert lead[3]["rows"][0][:3] == ["cadence of least knee moment", "same quantity", "105 rpm"]
     assert "2 other comparisons" in " ".join(lead[4]["spans"]) and "1 of them" in " ".join(
