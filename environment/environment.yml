@@ -25,6 +25,7 @@ dependencies:
       - attrs==26.1.0
       - babel==2.19.0
       - beautifulsoup4==4.15.0
+      - bokeh==3.9.0
       - certifi==2026.10.19.post1
       - cffi==2.1.1
       - charset-normalizer==3.5.3
@@ -205,6 +206,7 @@ dependencies:
       - websocket-client==1.9.2
       - widgetsnbextension==4.0.16
       - wrapt==2.5.2
+      - xyzservices==2026.9.1
       - yte==1.9.4
       - zipp==4.1.2
       - -e ..

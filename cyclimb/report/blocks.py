@@ -17,6 +17,9 @@ Block kinds::
     {"kind": "math", "equation", "latex", "typst", "label"}
     {"kind": "code", "language", "text"}
     {"kind": "details", "title", "items": [[span, ...], ...]}   collapsed in the HTML
+    {"kind": "embed", "file", "title", "height", "link_text", "pdf_text"}
+                                                   a standalone HTML page in an iframe (the
+                                                   PDF prints pdf_text instead)
 
 A figure's ``panels`` are ``{"model", "file", "status"}`` with ``file`` relative to the
 checkout (None when the image was not drawn). A table holds at most `MAX_ROWS` rows on

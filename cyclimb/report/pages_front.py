@@ -130,7 +130,8 @@ def optimum_finding(ctx: Context, claims, models) -> list | None:
                              f"speed from {lo:g} to {hi:g} rpm")
         if above:
             spans.append("In the sweep tables, " + "; ".join(above) + ". ")
-    spans.append(ref("fig-headline", "Headline figure."))
+    spans += [ref("fig-headline", "Headline figure."), " ",
+              ref("explorer", "Explore any condition.")]
     return spans
 
 

@@ -15,6 +15,7 @@ Files are rewritten only when their content changes, so Sphinx rereads only chan
 from __future__ import annotations
 
 import copy
+import html
 import json
 import os
 import re
@@ -158,6 +159,21 @@ def _figure_md(b: dict, asset) -> str:
     return "\n".join(text)
 
 
+EXTRA_DIR = "_extra"  # copied as it is into the HTML root (Sphinx html_extra_path)
+
+
+def _embed_md(b: dict, asset) -> str:
+    """A standalone HTML page of the pipeline, shown in an iframe with a link to open it
+    alone; the file is copied to ``_extra/`` and from there into the built HTML."""
+    target = asset(b["file"], extra=True)
+    title = html.escape(b["title"])
+    return ("```{raw} html\n"
+            f'<iframe src="{target}" title="{title}" loading="eager" '
+            f'style="width: 100%; height: {int(b["height"])}px; border: 0;"></iframe>\n'
+            f'<p><a href="{target}">{html.escape(b["link_text"])}</a></p>\n'
+            "```\n")
+
+
 def block_md(b: dict, asset) -> str:
     kind = b["kind"]
     if kind == "heading":
@@ -181,13 +197,16 @@ def block_md(b: dict, asset) -> str:
         return _table_md(b, asset)
     if kind == "figure":
         return _figure_md(b, asset)
+    if kind == "embed":
+        return _embed_md(b, asset)
     raise ValueError(f"unknown block kind {kind!r}")
 
 
 def book_config(meta: dict) -> dict:
     return {
         "title": meta["title"], "author": "cyclimb", "copyright": "",
-        "only_build_toc_files": True, "exclude_patterns": ["assets/**", "_build"],
+        "only_build_toc_files": True, "exclude_patterns": ["assets/**", f"{EXTRA_DIR}/**",
+                                                     "_build"],
         "execute": {"execute_notebooks": "off"},
         "parse": {"myst_enable_extensions": ["colon_fence"]},
         "html": {"use_repository_button": False, "use_issues_button": False,
@@ -200,6 +219,7 @@ def book_config(meta: dict) -> dict:
             "html_show_copyright": False, "html_show_sphinx": False,
             "html_copy_source": False, "html_show_sourcelink": False,
             "html_static_path": ["_static"], "html_css_files": ["custom.css"],
+            "html_extra_path": [EXTRA_DIR],
             "nb_ipywidgets_js": {}, "html_context": {"default_mode": "light"},
             "suppress_warnings": ["myst.domains"], "html_math_renderer": "mathml",
             "html_theme_options": {"search_bar_text": "Search the report",
@@ -212,9 +232,14 @@ def book_config(meta: dict) -> dict:
 
 def write_myst(ctx, pages: list[dict], src: Path, meta: dict) -> None:
     """Pages as ``src/<label>.md``, images and tables under ``src/assets/``."""
-    def asset(rel: str) -> str:
+    def asset(rel: str, extra: bool = False) -> str:
+        if extra:  # served beside the pages, not read by Sphinx
+            copy_if_changed(ctx.root / rel, src / EXTRA_DIR / rel)
+            return rel
         copy_if_changed(ctx.root / rel, src / "assets" / rel)
         return f"assets/{rel}"
+
+    (src / EXTRA_DIR).mkdir(parents=True, exist_ok=True)
 
     for p in pages:
         body = "\n".join(block_md(b, asset) for b in p["blocks"])
@@ -342,6 +367,8 @@ def write_typst(ctx, pages: list[dict], src: Path, meta: dict) -> None:
                     "claims": [spans(c) for c in b["claims"]]}
         if b["kind"] == "para":
             return {**b, "spans": spans(b["spans"])}
+        if b["kind"] == "embed":  # an interactive page: the PDF says where it is
+            return {"kind": "para", "spans": spans([b["pdf_text"]])}
         if b["kind"] in ("list", "details"):
             return {**b, "items": [spans(i) for i in b["items"]]}
         if b["kind"] == "table":

@@ -52,3 +52,52 @@ rule linkage_animation:
         "python -m cyclimb.app.explore --out {output:q} --model {wildcards.model} "
         "--rpm {params.rpm} --accel {params.accel} --saddle {params.saddle} "
         "--frames {params.frames} --dpi {params.dpi} --fps {params.fps} > {log} 2>&1"
+
+
+# The report's explorer page: the sweep tables and the linkage's joint positions as one
+# standalone HTML file (BokehJS inline), opened by the report in an iframe. Its grid is
+# the sweep's (config "sweep"); it opens at the explorer's crank speed and at the figures'
+# saddle height.
+rule linkage_poses:
+    input:
+        code=STUDY_CODE,
+        data=MODEL_DATA,
+    output:
+        "results/explore/{model}/poses.csv",
+    log:
+        "logs/{model}/linkage_poses.log",
+    conda:
+        CONDA_ENV
+    params:
+        saddle=_csv(config["sweep"]["saddle_pct"]),
+        angles=config["n_angles"],
+    shell:
+        "python -m cyclimb.app.explore_page poses --model {wildcards.model} "
+        "--saddle {params.saddle} --angles {params.angles} --out {output:q} > {log} 2>&1"
+
+
+rule explorer_page:
+    input:
+        profiles=expand("results/sweeps/{model}/profiles.csv", model=MODELS),
+        averages=expand("results/sweeps/{model}/averages.csv", model=MODELS),
+        poses=expand("results/explore/{model}/poses.csv", model=MODELS),
+        reach="results/sweeps/reach.csv",
+        claims="data/claims.csv",
+        code=[*FIGURE_CODE, "cyclimb/app/explore_page.py", "cyclimb/app/report_figures.py"],
+    output:
+        "results/explore/explorer.html",
+    log:
+        "logs/explorer_page.log",
+    conda:
+        CONDA_ENV
+    params:
+        models=",".join(MODELS),
+        rpm=EXPLORE["rpm"],
+        saddle=config["figures"]["saddle_pct"],
+        accel=config["figures"]["accel_m_s2"],
+        angle=60,  # as the report's linkage diagram: every segment distinct
+    shell:
+        "python -m cyclimb.app.explore_page page --models {params.models} "
+        "--profiles {input.profiles:q} --averages {input.averages:q} --poses {input.poses:q} "
+        "--reach {input.reach:q} --claims {input.claims:q} --rpm {params.rpm} --accel {params.accel} "
+        "--saddle {params.saddle} --angle {params.angle} --out {output:q} > {log} 2>&1"
