@@ -47,6 +47,11 @@ explore:
   frames: 36
   dpi: 80
   fps: 12
+  # The report's explorer page (results/explore/explorer.html) steps through the sweep's
+  # grid above; it opens at rpm, at figures.saddle_pct and figures.accel_m_s2, with the
+  # linkage at this crank angle (60 deg, as the report's linkage diagram: every segment
+  # and angle of Fig 3.4 distinct).
+  page_crank_angle_deg: 60
 
 # Claim checks (data/claims.csv) beyond the sweep grid.
 claims:

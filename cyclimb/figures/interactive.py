@@ -44,6 +44,7 @@ KEYS = ["cadence_rpm", "accel_m_s2", "saddle_pct"]
 #: The colours of ``paper.mplstyle``'s cycle, joints first.
 JOINT_COLORS = {"ankle": "#0C5DA5", "knee": "#00B945", "hip": "#FF9500"}
 COMPONENT_COLORS = ["#FF2C00", "#845B97", "#474747", "#9e9e9e"]
+WARN, QUIET = "#B00020", "#474747"  # the figures' colour for a substitution; plain text
 MODEL_DASH = {"consistent": "solid", "printed": "dashed"}
 
 
@@ -175,9 +176,9 @@ const msgs = meta.models.map(name => meta.status[name][is]).filter(t => t);
 if (x.some(v => !Number.isFinite(v)))
   msgs.push(`${m.charAt(0).toUpperCase() + m.slice(1)} model: the linkage cannot close at ` +
             `${angle.value} deg at this saddle height, so no pose is drawn.`);
+status.styles = {color: msgs.length ? meta.warn : meta.quiet, "font-size": "13px"};
 status.text = msgs.length ? msgs.map(t => `<p>${t}</p>`).join("") :
   "<p>Every model is drawn at the chosen conditions.</p>";
-status.css_classes = msgs.length ? ["cyclimb-warning"] : [];
 linkage_plot.title.text = `Linkage at ${angle.value} deg, ${m} model`;
 window.cyclimbExplorerUpdated = (window.cyclimbExplorerUpdated || 0) + 1;
 """
@@ -224,7 +225,7 @@ def explorer_layout(data: dict, *, claimed: Mapping[str, float] | None = None,
     comps: dict[str, list] = {m: [] for m in models}
     spans, cycle_figs = [], []
     for j in JOINTS:
-        f = figure(width=400, height=290, title=f"{j.capitalize()} moment over the crank cycle",
+        f = figure(width=400, height=380, title=f"{j.capitalize()} moment over the crank cycle",
                    x_axis_label="crank angle (deg)", y_axis_label="moment (N m)",
                    x_range=(0, 360), tools=tools, name=f"plot_{j}")
         f.xaxis.ticker = list(range(0, 361, 90))
@@ -244,12 +245,13 @@ def explorer_layout(data: dict, *, claimed: Mapping[str, float] | None = None,
                     line_dash="dotted", line_width=1)
         f.add_layout(span)
         spans.append(span)
-        f.add_layout(Legend(items=items, label_text_font_size="8pt", spacing=0, padding=4,
-                            click_policy="hide"), "right")
-        f.width = 560
+        f.add_layout(Legend(items=items, label_text_font_size="8pt", spacing=0, padding=2,
+                            click_policy="hide", ncols=2, label_height=12, glyph_height=12,
+                            margin=4), "below")
         cycle_figs.append(f)
 
-    fa = figure(width=560, height=320, title="Average moment against crank speed (Fig 4.36)",
+    fa = figure(width=800, height=320, title="Average moment against crank speed (Fig 4.36)",
+                toolbar_location="above",
                 x_axis_label="crank speed (rpm)", y_axis_label="average |moment| (N m)",
                 tools=tools, name="plot_averages")
     items = []
@@ -283,19 +285,18 @@ def explorer_layout(data: dict, *, claimed: Mapping[str, float] | None = None,
     fl.scatter("x", "y", source=linkage, size=8, color="#FF2C00")
 
     w_rpm = Slider(start=0, end=len(g["rpm"]) - 1, step=1, value=ir, show_value=False,
-                   title="", name="rpm", width=360)
+                   title="", name="rpm", width=380)
     w_acc = Slider(start=0, end=max(len(g["accel"]) - 1, 1), step=1, value=ia,
-                   show_value=False, title="", name="accel", width=360,
+                   show_value=False, title="", name="accel", width=380,
                    disabled=len(g["accel"]) == 1)
     w_sad = Slider(start=0, end=len(g["saddle"]) - 1, step=1, value=is_, show_value=False,
-                   title="", name="saddle", width=360)
+                   title="", name="saddle", width=380)
     w_ang = Slider(start=0, end=360 - step, step=step, value=angle0,
-                   title="Crank angle (deg), for the linkage", name="angle", width=360)
+                   title="Crank angle (deg), for the linkage", name="angle", width=380)
     w_mod = RadioButtonGroup(labels=[f"{m} model" for m in models], active=0, name="model")
-    status = Div(text="", width=900, name="status",
-                 styles={"color": "#B00020", "font-size": "13px"})
+    status = Div(text="", width=800, name="status")
     meta = {"grid": g, "models": models, "columns": moment_columns(), "joints": list(JOINTS),
-            "points": list(POINTS), "status": data["status"]}
+            "points": list(POINTS), "status": data["status"], "warn": WARN, "quiet": QUIET}
     cb = CustomJS(args=dict(meta=meta, profiles=store, averages=avg_store, poses=pose_store,
                             cycle=cycle, avgview=avgview, linkage=linkage, comps=comps,
                             angle_spans=spans, rpm_span=rpm_span, status=status, rpm=w_rpm,
@@ -308,9 +309,9 @@ def explorer_layout(data: dict, *, claimed: Mapping[str, float] | None = None,
                    ir, ia, is_, angle0, fl)
     model_label = Div(text="Components and linkage of:", name="model_label")
     controls = column(row(w_rpm, w_acc), row(w_sad, w_ang), row(model_label, w_mod), status)
-    plots = gridplot([[cycle_figs[0], cycle_figs[1]], [cycle_figs[2], fl], [fa, None]],
-                     toolbar_location="right", merge_tools=True)
-    return column(controls, plots, name="explorer")
+    plots = gridplot([[cycle_figs[0], cycle_figs[1]], [cycle_figs[2], fl]],
+                     toolbar_location="above", merge_tools=True)
+    return column(controls, plots, fa, name="explorer")
 
 
 def _initial_state(data, cycle, avgview, linkage, status, comps, widgets, ir, ia, is_,
@@ -335,6 +336,7 @@ def _initial_state(data, cycle, avgview, linkage, status, comps, widgets, ir, ia
     w_acc.title = f"Acceleration: {g['accel'][ia]:g} m/s\u00b2"
     w_sad.title = f"Saddle height: {g['saddle'][is_]:g} % of leg length"
     msgs = [data["status"][m][is_] for m in models if data["status"][m][is_]]
+    status.styles = {"color": WARN if msgs else QUIET, "font-size": "13px"}
     status.text = "".join(f"<p>{t}</p>" for t in msgs) if msgs else \
         "<p>Every model is drawn at the chosen conditions.</p>"
     fl.title.text = f"Linkage at {angle0:g} deg, {models[0]} model"
@@ -343,13 +345,18 @@ def _initial_state(data, cycle, avgview, linkage, status, comps, widgets, ir, ia
 def write_page(layout, path: str | Path, *, title: str = "Explore the model") -> Path:
     """One HTML file with BokehJS inline (no network request), byte-stable for one input.
 
-    Bokeh gives the document and its div random ids; they are replaced by ids derived
-    from the page's content, so the same tables give the same file.
+    Bokeh gives the document and its div random ids, and its models ids that count up
+    within a process; they are replaced by ids derived from the page's content and order,
+    so the same tables give the same file.
     """
     from bokeh.embed import file_html
     from bokeh.resources import INLINE
 
     html = file_html(layout, INLINE, title=title)
+    # model ids count up within a process: number them by first appearance instead
+    order = list(dict.fromkeys(re.findall(r'(?<=")p\d+(?=")', html)))
+    rename = {old: f"p{1000 + k}" for k, old in enumerate(order)}
+    html = re.sub(r'(?<=")p\d+(?=")', lambda m: rename[m.group(0)], html)
     ids = list(dict.fromkeys(re.findall(
         r"[0-9a-f]{8}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{12}", html)))
     digest = hashlib.sha256(re.sub(r"[0-9a-f-]{36}", "", html).encode()).hexdigest()

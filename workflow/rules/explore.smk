@@ -95,7 +95,7 @@ rule explorer_page:
         rpm=EXPLORE["rpm"],
         saddle=config["figures"]["saddle_pct"],
         accel=config["figures"]["accel_m_s2"],
-        angle=60,  # as the report's linkage diagram: every segment distinct
+        angle=EXPLORE["page_crank_angle_deg"],
     shell:
         "python -m cyclimb.app.explore_page page --models {params.models} "
         "--profiles {input.profiles:q} --averages {input.averages:q} --poses {input.poses:q} "

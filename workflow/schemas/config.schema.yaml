@@ -104,7 +104,7 @@ properties:
   explore:
     type: object
     additionalProperties: false
-    required: [rpm, accel_m_s2, saddle_pct, frames, dpi, fps]
+    required: [rpm, accel_m_s2, saddle_pct, frames, dpi, fps, page_crank_angle_deg]
     properties:
       rpm: {$ref: "#/definitions/rpm"}
       accel_m_s2: {$ref: "#/definitions/accel"}
@@ -112,6 +112,11 @@ properties:
       frames: {type: integer, minimum: 4, maximum: 360, description: frames per revolution}
       dpi: {type: integer, minimum: 20, maximum: 300}
       fps: {type: integer, minimum: 1, maximum: 60, description: frames per second}
+      page_crank_angle_deg:
+        description: crank angle [deg] at which the report's explorer page first draws the linkage (the nearest of the sweep's crank angles)
+        type: number
+        minimum: 0
+        exclusiveMaximum: 360
   sweep:
     type: object
     additionalProperties: false
