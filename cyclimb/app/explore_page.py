@@ -6,7 +6,7 @@ writes the linkage's joint positions over one revolution
 
 ``python -m cyclimb.app.explore_page page --models consistent,printed --profiles ...
 --averages ... --poses ... --reach reach.csv --claims data/claims.csv --out page.html``
-writes the standalone page (:mod:`cyclimb.figures.interactive`) from those tables, with the
+writes the standalone page (:mod:`cyclimb.report.interactive`) from those tables, with the
 thesis's claimed crossings of Fig 4.36 from the claims ledger.
 """
 
@@ -42,7 +42,7 @@ def run_poses(args) -> None:
 
 def run_page(args) -> None:
     from cyclimb.app.report_figures import claimed_crossings
-    from cyclimb.figures import interactive
+    from cyclimb.report import interactive
 
     models = _names(args.models)
     tables = {}
@@ -55,9 +55,10 @@ def run_page(args) -> None:
     claims = pd.read_csv(args.claims, dtype=str, keep_default_na=False)
     data = interactive.page_data(tables["profiles"], tables["averages"], tables["poses"],
                                  reach_ranges=reach_ranges(pd.read_csv(args.reach)))
-    start = {"rpm": args.rpm, "accel": args.accel, "saddle": args.saddle, "angle": args.angle}
-    layout = interactive.explorer_layout(data, claimed=claimed_crossings(claims), start=start)
-    out = interactive.write_page(layout, args.out)
+    start = {"rpm": args.rpm, "accel": args.accel, "saddle": args.saddle, "angle": args.angle,
+             "model": args.model}
+    doc = interactive.explorer_document(data, claimed=claimed_crossings(claims), start=start)
+    out = interactive.write_page(doc, args.out)
     print(f"grid: {interactive.grid_summary(data)}")
     print(f"wrote {out} ({out.stat().st_size / 1e6:.2f} MB)")
 
@@ -82,6 +83,7 @@ def main(argv=None) -> int:
     q.add_argument("--accel", type=float, default=None, help="first acceleration [m/s^2]")
     q.add_argument("--saddle", type=float, default=None, help="first saddle height [%%]")
     q.add_argument("--angle", type=float, default=None, help="first crank angle [deg]")
+    q.add_argument("--model", default=None, help="model whose parts and linkage show first")
     q.add_argument("--out", required=True)
     q.set_defaults(run=run_page)
     args = ap.parse_args(argv)

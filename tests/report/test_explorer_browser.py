@@ -113,7 +113,11 @@ def grid_of(profiles: pd.DataFrame) -> dict[str, list[float]]:
             (("rpm", "cadence_rpm"), ("accel", "accel_m_s2"), ("saddle", "saddle_pct"))}
 
 
+NETWORK = ("http:", "https:", "ws:", "wss:", "ftp:")
+
+
 def requests(driver) -> list[str]:
+    """Every URL the browser requested since the last call (Chrome's performance log)."""
     urls = []
     for entry in driver.get_log("performance"):
         msg = json.loads(entry["message"])["message"]
@@ -173,6 +177,9 @@ def test_built_report_explorer_moves_with_the_tables(driver, capsys):
     driver.switch_to.frame(frame)
     wait_ready(driver)
     grid = grid_of(tables["profiles"]["consistent"])
+    order = [t.removesuffix(" model") for t in driver.execute_script(
+        "return Bokeh.documents[0].get_model_by_name('model').labels")]  # config models
+    assert sorted(order) == sorted(MODELS)
     times = []
     state = {"rpm": 0, "accel": 0, "saddle": 0, "angle": 0.0, "model": 0}
     moves = [("rpm", len(grid["rpm"]) - 1), ("accel", len(grid["accel"]) - 1),
@@ -190,7 +197,7 @@ def test_built_report_explorer_moves_with_the_tables(driver, capsys):
         got = read(driver)
         check_against_tables(got, tables, grid["rpm"][state["rpm"]],
                              grid["accel"][state["accel"]], grid["saddle"][state["saddle"]],
-                             state["angle"], MODELS[state["model"]])
+                             state["angle"], order[state["model"]])
     # the highest thesis height: labelled where a model draws it at another height
     computed = tables["profiles"]["consistent"].query(f"saddle_pct == {grid['saddle'][-1]}")
     drawn = float(computed["saddle_computed_pct"].iloc[0])
@@ -200,8 +207,8 @@ def test_built_report_explorer_moves_with_the_tables(driver, capsys):
     driver.switch_to.default_content()
     driver.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
     urls = requests(driver)
-    assert urls and all(u.startswith(("file://", "data:", "blob:")) for u in urls), \
-        [u for u in urls if not u.startswith(("file://", "data:", "blob:"))]
+    assert any(u.endswith("results/explore/explorer.html") for u in urls), urls
+    assert [u for u in urls if u.lower().startswith(NETWORK)] == []
     with capsys.disabled():
         print(f"\nexplorer redraw after a control move [ms]: median {np.median(times):.1f}, "
               f"max {np.max(times):.1f} over {len(times)} moves; page "
@@ -211,13 +218,13 @@ def test_built_report_explorer_moves_with_the_tables(driver, capsys):
 def test_unreachable_height_shows_its_message(driver, tmp_path):
     """101 % under the consistent default: 100 % takes the nearest reachable height, so
     101 % stays unreachable (cyclimb.studies.sweeps.substitutes)."""
-    from cyclimb.figures import interactive
+    from cyclimb.report import interactive
 
     from .test_explorer_page import small_tables
 
     prof, avg, pose = small_tables()
     data = interactive.page_data(prof, avg, pose, reach_ranges={"consistent": "23.71-99.46 %"})
-    out = interactive.write_page(interactive.explorer_layout(data), tmp_path / "explorer.html")
+    out = interactive.write_page(interactive.explorer_document(data), tmp_path / "explorer.html")
     driver.get_log("performance")
     driver.get(out.as_uri())
     wait_ready(driver)
@@ -235,4 +242,4 @@ def test_unreachable_height_shows_its_message(driver, tmp_path):
     move(driver, "saddle", data["grid"]["saddle"].index(75.0))
     assert read(driver)["status"] == "<p>Every model is drawn at the chosen conditions.</p>"
     urls = requests(driver)
-    assert all(u.startswith(("file://", "data:", "blob:")) for u in urls), urls
+    assert urls and [u for u in urls if u.lower().startswith(NETWORK)] == []

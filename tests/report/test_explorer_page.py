@@ -9,10 +9,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cyclimb.figures import interactive
 from cyclimb.model import geometry
 from cyclimb.model.params import Options, thesis_bike, thesis_rider
 from cyclimb.model.pose import POINTS
+from cyclimb.report import interactive
 from cyclimb.studies import sweeps
 from cyclimb.studies.poses import poses
 
@@ -107,7 +107,7 @@ def test_page_is_offline_and_byte_stable(tmp_path):
     data = interactive.page_data(prof, avg, pose)
     pages = []
     for k in range(2):
-        layout = interactive.explorer_layout(data, claimed={"knee": 50, "hip": 64})
+        layout = interactive.explorer_document(data, claimed={"knee": 50, "hip": 64})
         pages.append(interactive.write_page(layout, tmp_path / f"p{k}.html").read_bytes())
     assert pages[0] == pages[1]
     text = pages[0].decode()

@@ -56,8 +56,8 @@ rule linkage_animation:
 
 # The report's explorer page: the sweep tables and the linkage's joint positions as one
 # standalone HTML file (BokehJS inline), opened by the report in an iframe. Its grid is
-# the sweep's (config "sweep"); it opens at the explorer's crank speed and at the figures'
-# saddle height.
+# the sweep's (config "sweep"); it opens at the explorer's crank speed, the figures' saddle
+# height and acceleration, and config explore.page_crank_angle_deg.
 rule linkage_poses:
     input:
         code=STUDY_CODE,
@@ -83,7 +83,8 @@ rule explorer_page:
         poses=expand("results/explore/{model}/poses.csv", model=MODELS),
         reach="results/sweeps/reach.csv",
         claims="data/claims.csv",
-        code=[*FIGURE_CODE, "cyclimb/app/explore_page.py", "cyclimb/app/report_figures.py"],
+        code=[*MODEL_CODE, *REPORT_CODE, "cyclimb/app/explore_page.py",
+              "cyclimb/app/report_figures.py"],
     output:
         "results/explore/explorer.html",
     log:
@@ -96,8 +97,11 @@ rule explorer_page:
         saddle=config["figures"]["saddle_pct"],
         accel=config["figures"]["accel_m_s2"],
         angle=EXPLORE["page_crank_angle_deg"],
+        # the parts and linkage shown first: the physically consistent model's
+        model="consistent" if "consistent" in MODELS else MODELS[0],
     shell:
         "python -m cyclimb.app.explore_page page --models {params.models} "
         "--profiles {input.profiles:q} --averages {input.averages:q} --poses {input.poses:q} "
         "--reach {input.reach:q} --claims {input.claims:q} --rpm {params.rpm} --accel {params.accel} "
-        "--saddle {params.saddle} --angle {params.angle} --out {output:q} > {log} 2>&1"
+        "--saddle {params.saddle} --angle {params.angle} --model {params.model} "
+        "--out {output:q} > {log} 2>&1"

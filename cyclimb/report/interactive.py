@@ -1,6 +1,6 @@
-"""The report's explorer page: the sweep tables as a standalone, offline Bokeh page.
+"""The explorer page of the report: the sweep tables as a standalone, offline Bokeh page.
 
-`explorer_layout` turns the pipeline's tables -- per model the crank-cycle profiles
+`explorer_document` turns the pipeline's tables -- per model the crank-cycle profiles
 (``results/sweeps/<model>/profiles.csv``), the averages against crank speed
 (``averages.csv``) and the linkage's joint positions (``results/explore/<model>/poses.csv``)
 -- into sliders and plots that redraw in the browser by slicing the tables (a CustomJS
@@ -184,14 +184,18 @@ window.cyclimbExplorerUpdated = (window.cyclimbExplorerUpdated || 0) + 1;
 """
 
 
-def explorer_layout(data: dict, *, claimed: Mapping[str, float] | None = None,
-                    start: Mapping[str, float] | None = None):
-    """The page's Bokeh layout from `page_data`.
+def explorer_document(data: dict, *, claimed: Mapping[str, float] | None = None,
+                      start: Mapping | None = None):
+    """The page as a Bokeh document, from `page_data`.
 
     ``claimed``: joint -> crank speed [rpm] at which the thesis says it crosses the
     ankle average (section 4.5, Fig 4.36), drawn on the averages plot. ``start``: the
-    first state (``rpm``, ``accel``, ``saddle``, ``angle``), the nearest grid values.
+    first state (``rpm``, ``accel``, ``saddle``, ``angle``: the nearest grid values;
+    ``model``: whose parts and linkage are shown). The page draws it when it opens, with
+    the same callback as every later move.
     """
+    from bokeh.document import Document
+    from bokeh.events import DocumentReady
     from bokeh.layouts import column, gridplot, row
     from bokeh.models import (
         ColumnDataSource,
@@ -217,15 +221,17 @@ def explorer_layout(data: dict, *, claimed: Mapping[str, float] | None = None,
     avg_store = {m: ColumnDataSource(data["averages"][m], name=f"averages_table_{m}")
                  for m in models}
     pose_store = {m: ColumnDataSource(data["poses"][m], name=f"poses_{m}") for m in models}
-    cycle = {m: ColumnDataSource({"crank_angle_deg": []}, name=f"cycle_{m}") for m in models}
-    avgview = {m: ColumnDataSource({"cadence_rpm": []}, name=f"averages_{m}") for m in models}
+    cycle = {m: ColumnDataSource({"crank_angle_deg": [], **{c: [] for c in moment_columns()}},
+                                 name=f"cycle_{m}") for m in models}
+    avgview = {m: ColumnDataSource({"cadence_rpm": [], **{f"{j}_mean_abs_Nm": [] for j in JOINTS}},
+                                   name=f"averages_{m}") for m in models}
     linkage = ColumnDataSource({"x": [], "y": [], "point": []}, name="linkage")
 
     tools = "pan,wheel_zoom,box_zoom,reset,save"
     comps: dict[str, list] = {m: [] for m in models}
     spans, cycle_figs = [], []
     for j in JOINTS:
-        f = figure(width=400, height=380, title=f"{j.capitalize()} moment over the crank cycle",
+        f = figure(width=380, height=380, title=f"{j.capitalize()} moment over the crank cycle",
                    x_axis_label="crank angle (deg)", y_axis_label="moment (N m)",
                    x_range=(0, 360), tools=tools, name=f"plot_{j}")
         f.xaxis.ticker = list(range(0, 361, 90))
@@ -250,7 +256,7 @@ def explorer_layout(data: dict, *, claimed: Mapping[str, float] | None = None,
                             margin=4), "below")
         cycle_figs.append(f)
 
-    fa = figure(width=800, height=320, title="Average moment against crank speed (Fig 4.36)",
+    fa = figure(width=750, height=320, title="Average moment against crank speed (Fig 4.36)",
                 toolbar_location="above",
                 x_axis_label="crank speed (rpm)", y_axis_label="average |moment| (N m)",
                 tools=tools, name="plot_averages")
@@ -285,16 +291,18 @@ def explorer_layout(data: dict, *, claimed: Mapping[str, float] | None = None,
     fl.scatter("x", "y", source=linkage, size=8, color="#FF2C00")
 
     w_rpm = Slider(start=0, end=len(g["rpm"]) - 1, step=1, value=ir, show_value=False,
-                   title="", name="rpm", width=380)
+                   title="", name="rpm", width=370)
     w_acc = Slider(start=0, end=max(len(g["accel"]) - 1, 1), step=1, value=ia,
-                   show_value=False, title="", name="accel", width=380,
+                   show_value=False, title="", name="accel", width=370,
                    disabled=len(g["accel"]) == 1)
     w_sad = Slider(start=0, end=len(g["saddle"]) - 1, step=1, value=is_, show_value=False,
-                   title="", name="saddle", width=380)
+                   title="", name="saddle", width=370)
     w_ang = Slider(start=0, end=360 - step, step=step, value=angle0,
-                   title="Crank angle (deg), for the linkage", name="angle", width=380)
-    w_mod = RadioButtonGroup(labels=[f"{m} model" for m in models], active=0, name="model")
-    status = Div(text="", width=800, name="status")
+                   title="Crank angle (deg), for the linkage", name="angle", width=370)
+    first = models.index(start["model"]) if start.get("model") in models else 0
+    w_mod = RadioButtonGroup(labels=[f"{m} model" for m in models], active=first,
+                             name="model")
+    status = Div(text="", width=750, name="status")
     meta = {"grid": g, "models": models, "columns": moment_columns(), "joints": list(JOINTS),
             "points": list(POINTS), "status": data["status"], "warn": WARN, "quiet": QUIET}
     cb = CustomJS(args=dict(meta=meta, profiles=store, averages=avg_store, poses=pose_store,
@@ -305,44 +313,17 @@ def explorer_layout(data: dict, *, claimed: Mapping[str, float] | None = None,
     for w in (w_rpm, w_acc, w_sad, w_ang):
         w.js_on_change("value", cb)
     w_mod.js_on_change("active", cb)
-    _initial_state(data, cycle, avgview, linkage, status, comps, (w_rpm, w_acc, w_sad),
-                   ir, ia, is_, angle0, fl)
     model_label = Div(text="Components and linkage of:", name="model_label")
     controls = column(row(w_rpm, w_acc), row(w_sad, w_ang), row(model_label, w_mod), status)
     plots = gridplot([[cycle_figs[0], cycle_figs[1]], [cycle_figs[2], fl]],
                      toolbar_location="above", merge_tools=True)
-    return column(controls, plots, fa, name="explorer")
+    doc = Document()
+    doc.add_root(column(controls, plots, fa, name="explorer"))
+    doc.js_on_event(DocumentReady, cb)  # the first state, drawn as every later one
+    return doc
 
 
-def _initial_state(data, cycle, avgview, linkage, status, comps, widgets, ir, ia, is_,
-                   angle0, fl):
-    """The state the page opens in, filled in Python the way CALLBACK fills it in JS."""
-    g, models = data["grid"], data["models"]
-    n, na, ns, nc = len(g["angles"]), len(g["accel"]), len(g["saddle"]), len(g["cadence"])
-    p0 = ((ir * na + ia) * ns + is_) * n
-    a0 = (g["avg_accel"].index(g["accel"][ia]) * ns + is_) * nc
-    for m in models:
-        cycle[m].data = {"crank_angle_deg": np.asarray(g["angles"]),
-                         **{c: v[p0:p0 + n] for c, v in data["profiles"][m].items()}}
-        avgview[m].data = {"cadence_rpm": np.asarray(g["cadence"]),
-                           **{c: v[a0:a0 + nc] for c, v in data["averages"][m].items()}}
-    k = int(round(angle0 / (360.0 / n))) % n
-    pose = data["poses"][models[0]]
-    linkage.data = {"x": [float(pose[f"{p}_x_m"][is_ * n + k]) for p in POINTS],
-                    "y": [float(pose[f"{p}_y_m"][is_ * n + k]) for p in POINTS],
-                    "point": list(POINTS)}
-    w_rpm, w_acc, w_sad = widgets
-    w_rpm.title = f"Crank speed: {g['rpm'][ir]:g} rpm"
-    w_acc.title = f"Acceleration: {g['accel'][ia]:g} m/s\u00b2"
-    w_sad.title = f"Saddle height: {g['saddle'][is_]:g} % of leg length"
-    msgs = [data["status"][m][is_] for m in models if data["status"][m][is_]]
-    status.styles = {"color": WARN if msgs else QUIET, "font-size": "13px"}
-    status.text = "".join(f"<p>{t}</p>" for t in msgs) if msgs else \
-        "<p>Every model is drawn at the chosen conditions.</p>"
-    fl.title.text = f"Linkage at {angle0:g} deg, {models[0]} model"
-
-
-def write_page(layout, path: str | Path, *, title: str = "Explore the model") -> Path:
+def write_page(doc, path: str | Path, *, title: str = "Explore the model") -> Path:
     """One HTML file with BokehJS inline (no network request), byte-stable for one input.
 
     Bokeh gives the document and its div random ids, and its models ids that count up
@@ -352,7 +333,7 @@ def write_page(layout, path: str | Path, *, title: str = "Explore the model") ->
     from bokeh.embed import file_html
     from bokeh.resources import INLINE
 
-    html = file_html(layout, INLINE, title=title)
+    html = file_html(doc, INLINE, title=title)
     # model ids count up within a process: number them by first appearance instead
     order = list(dict.fromkeys(re.findall(r'(?<=")p\d+(?=")', html)))
     rename = {old: f"p{1000 + k}" for k, old in enumerate(order)}
