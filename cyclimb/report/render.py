@@ -159,13 +159,10 @@ def _figure_md(b: dict, asset) -> str:
     return "\n".join(text)
 
 
-EXTRA_DIR = "_extra"  # copied as it is into the HTML root (Sphinx html_extra_path)
-
-
 def _embed_md(b: dict, asset) -> str:
     """A standalone HTML page of the pipeline, shown in an iframe with a link to open it
-    alone; the file is copied to ``_extra/`` and from there into the built HTML."""
-    target = asset(b["file"], extra=True)
+    alone; the file is copied among the static files (``_static/``) of the built HTML."""
+    target = asset(b["file"], static=True)
     title = html.escape(b["title"])
     return ("```{raw} html\n"
             f'<iframe src="{target}" title="{title}" loading="eager" '
@@ -205,8 +202,7 @@ def block_md(b: dict, asset) -> str:
 def book_config(meta: dict) -> dict:
     return {
         "title": meta["title"], "author": "cyclimb", "copyright": "",
-        "only_build_toc_files": True, "exclude_patterns": ["assets/**", f"{EXTRA_DIR}/**",
-                                                     "_build"],
+        "only_build_toc_files": True, "exclude_patterns": ["assets/**", "_build"],
         "execute": {"execute_notebooks": "off"},
         "parse": {"myst_enable_extensions": ["colon_fence"]},
         "html": {"use_repository_button": False, "use_issues_button": False,
@@ -219,7 +215,6 @@ def book_config(meta: dict) -> dict:
             "html_show_copyright": False, "html_show_sphinx": False,
             "html_copy_source": False, "html_show_sourcelink": False,
             "html_static_path": ["_static"], "html_css_files": ["custom.css"],
-            "html_extra_path": [EXTRA_DIR],
             "nb_ipywidgets_js": {}, "html_context": {"default_mode": "light"},
             "suppress_warnings": ["myst.domains"], "html_math_renderer": "mathml",
             "html_theme_options": {"search_bar_text": "Search the report",
@@ -232,14 +227,12 @@ def book_config(meta: dict) -> dict:
 
 def write_myst(ctx, pages: list[dict], src: Path, meta: dict) -> None:
     """Pages as ``src/<label>.md``, images and tables under ``src/assets/``."""
-    def asset(rel: str, extra: bool = False) -> str:
-        if extra:  # served beside the pages, not read by Sphinx
-            copy_if_changed(ctx.root / rel, src / EXTRA_DIR / rel)
-            return rel
+    def asset(rel: str, static: bool = False) -> str:
+        if static:  # copied as it is into the HTML, never read by Sphinx
+            copy_if_changed(ctx.root / rel, src / "_static" / rel)
+            return f"_static/{rel}"
         copy_if_changed(ctx.root / rel, src / "assets" / rel)
         return f"assets/{rel}"
-
-    (src / EXTRA_DIR).mkdir(parents=True, exist_ok=True)
 
     for p in pages:
         body = "\n".join(block_md(b, asset) for b in p["blocks"])

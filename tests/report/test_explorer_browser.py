@@ -212,7 +212,7 @@ def test_built_report_explorer_moves_with_the_tables(driver, capsys):
     with capsys.disabled():
         print(f"\nexplorer redraw after a control move [ms]: median {np.median(times):.1f}, "
               f"max {np.max(times):.1f} over {len(times)} moves; page "
-              f"{(HTML / 'results/explore/explorer.html').stat().st_size / 1e6:.2f} MB")
+              f"{(HTML / '_static/results/explore/explorer.html').stat().st_size / 1e6:.2f} MB")
 
 
 def test_unreachable_height_shows_its_message(driver, tmp_path):
@@ -243,3 +243,42 @@ def test_unreachable_height_shows_its_message(driver, tmp_path):
     assert read(driver)["status"] == "<p>Every model is drawn at the chosen conditions.</p>"
     urls = requests(driver)
     assert urls and [u for u in urls if u.lower().startswith(NETWORK)] == []
+
+
+def test_report_embeds_the_page_and_it_opens_offline(driver, tmp_path):
+    """A fixture report (test_report.py) with an explorer page: the page Explore the model
+    holds it in an iframe from the book's static files, it draws, and nothing is fetched
+    from the network; the link from the first page leads there."""
+    from selenium.webdriver.common.by import By
+
+    from cyclimb.report import build as report
+    from cyclimb.report import interactive
+
+    from .test_explorer_page import small_tables
+    from .test_report import EPOCH, make_fixture
+
+    root = tmp_path / "checkout"
+    make_fixture(root)
+    data = interactive.page_data(*small_tables())
+    interactive.write_page(interactive.explorer_document(data),
+                           root / "results/explore/explorer.html")
+    os.environ["SOURCE_DATE_EPOCH"] = str(EPOCH)
+    try:
+        html = report.build(root, pdf=False, strict=True)["html"].parent
+    finally:
+        os.environ.pop("SOURCE_DATE_EPOCH")
+    assert (html / "_static/results/explore/explorer.html").is_file()
+    driver.get_log("performance")
+    driver.get((html / "index.html").as_uri())
+    driver.find_element(By.LINK_TEXT, "Explore any condition.").click()
+    assert driver.current_url.split("#")[0].endswith("/explorer.html")
+    frame = driver.find_element(By.CSS_SELECTOR, "article iframe")
+    driver.switch_to.frame(frame)
+    wait_ready(driver)
+    move(driver, "rpm", 0)
+    assert "Crank speed: 50 rpm" in driver.execute_script(
+        "return Bokeh.documents[0].get_model_by_name('rpm').title")
+    driver.switch_to.default_content()
+    urls = requests(driver)
+    assert any(u.endswith("_static/results/explore/explorer.html") for u in urls), urls
+    assert [u for u in urls if u.lower().startswith(NETWORK)] == []
