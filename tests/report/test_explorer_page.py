@@ -11,10 +11,11 @@ import pytest
 
 from cyclimb.model import geometry
 from cyclimb.model.params import Options, thesis_bike, thesis_rider
-from cyclimb.model.pose import POINTS
 from cyclimb.report import interactive
 from cyclimb.studies import sweeps
-from cyclimb.studies.poses import poses
+from cyclimb.studies.poses import POINT_NAMES, poses
+
+POINTS = tuple(POINT_NAMES.values())
 
 
 def small_tables(models=("consistent", "printed"), saddle=(75, 100, 101), rpm=(50, 64),
