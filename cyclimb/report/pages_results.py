@@ -439,8 +439,9 @@ def uncertainty_page(ctx: Context) -> dict:
         for model, g in c.groupby("model", sort=False):
             fails = int((g["ci_high"] <= 0.05).sum())
             holds = int((g["ci_low"] >= 0.95).sum())
-            lines.append(f"{model} model: of {len(g)} claims, {fails} fail on at least 95 % of "
-                         f"the samples where they are defined, {holds} hold that often, and "
+            lines.append(f"{model.capitalize()} model: of {len(g)} claims, {fails} fail on at "
+                         f"least 95 % of the samples where they are defined, {holds} hold that "
+                         "often, and "
                          f"{len(g) - fails - holds} go either way (probabilities with exact 95 % "
                          "intervals in the table below).")
         blocks.append(para("What was found. ", " ".join(lines)))
@@ -462,7 +463,8 @@ def uncertainty_page(ctx: Context) -> dict:
         for model, g in excluded.groupby("model", sort=False):
             out = g[g["kept"].astype(str) != "True"]
             why = "; ".join(f"{r.option} = {r.choice} ({r.reason})" for r in out.itertuples())
-            lines.append(f"{model} model: {float(g['share_excluded'].iloc[0]):.0%} of the "
+            share = float(g["share_excluded"].iloc[0])
+            lines.append(f"{model.capitalize()} model: {share:.0%} of the "
                          f"option grid left out ({int(g['n_excluded'].iloc[0])} of "
                          f"{int(g['n_combinations'].iloc[0])} equally weighted combinations"
                          + (f": {why}" if why else "") + "); "
