@@ -467,8 +467,11 @@ def primary(comparison: pd.DataFrame, protocol: pd.DataFrame) -> pd.DataFrame:
                "model_value": "", "verdict": "", "why": "", "passes_at_W": "",
                "fails_at_W": ""}
         if sel.empty:
-            row.update(verdict="not computed", why="the study computed no value under the "
-                       "primary reading and load")
+            printed = "model" in comp and len(comp) and (comp["model"] == "printed").all()
+            row.update(verdict="not computed", why=(
+                "the printed equations fix the foot angle from the horizontal (eq. 3.17), so "
+                "the primary reading cannot be computed with them" if printed else
+                "the study computed no value under the primary reading and load"))
         elif stated:
             row["model_value"] = _value_text(sel)
             row["verdict"], row["why"] = _verdict_at(sel)

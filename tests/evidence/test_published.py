@@ -224,6 +224,9 @@ def test_primary_verdicts_one_per_unit(table, protocol):
     assert "computed at 99.4 %" in p.loc["ericson_1986_share_knee_extensor", "reading"]
     # a unit the study did not compute under the primary reading is not computed
     assert p.loc["gregor_1985_knee_flexor_onset", "verdict"] == "not computed"
+    assert "no value" in p.loc["gregor_1985_knee_flexor_onset", "why"]
+    pr = pb.primary(c[c["saddle_definition"] == "vertical"].assign(model="printed"), protocol)
+    assert pr["why"].str.contains("printed equations fix the foot angle").all()
     # the headline counts the same quantity only; analogues apart
     same = pb.headline_counts(p.reset_index())
     assert same["reproduces"] == 1 and same["does not reproduce"] == 1
