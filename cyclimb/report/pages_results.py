@@ -177,7 +177,8 @@ def constant_power_line(ctx: Context, model: str) -> str | None:
     sel = cp[(cp["variant"] == "default") & cp["reachable"].astype(bool)
              & (cp["joint"] != "ankle") & (cp["power_factor"] == 1.0)]
     if sel.empty:
-        return f"{model} model: no reachable saddle height in the constant-power check."
+        return (f"{model.capitalize()} model: no reachable saddle height in the "
+                "constant-power check.")
     pub = float(sel["published_rpm"].iloc[0])
     parts = []
     for joint, g in sel.groupby("joint", sort=False):
@@ -188,7 +189,7 @@ def constant_power_line(ctx: Context, model: str) -> str | None:
         parts.append(f"{joint} average least at {span}"
                      + (f" (the edge of the {grid} grid: no minimum inside it)" if edge
                         else ""))
-    return (f"{model} model, reference power, saddle {g['saddle_pct'].min():g}-"
+    return (f"{model.capitalize()} model, reference power, saddle {g['saddle_pct'].min():g}-"
             f"{g['saddle_pct'].max():g} %: " + "; ".join(parts)
             + f" (published optimum near {pub:g} rpm).")
 
@@ -239,8 +240,10 @@ def validation_page(ctx: Context, figures: pd.DataFrame) -> dict:
     blocks.append(heading("Measured pedal loads", "sec-measured"))
     if status is not None:
         measured = status[status["check"].str.startswith("measured")]
-        blocks.append(bullets([f"{r.check.replace('_', ' ')}: {r.status}. {r.reason}"
-                               for r in measured.itertuples()] or ["no measured-load check ran"]))
+        names = [load_label(c.removeprefix("measured_")) for c in measured["check"]]
+        blocks.append(bullets([f"{n[:1].upper()}{n[1:]}: {r.status}; {r.reason}"
+                               for n, r in zip(names, measured.itertuples(), strict=True)]
+                              or ["No measured-load check ran."]))
     blocks.append(image_figure(
         "fig-measured-loads", "Measured loads, consistent model",
         "Ankle, knee and hip moments over one revolution under each pedal load at the "

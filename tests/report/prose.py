@@ -26,6 +26,8 @@ SKIP_CLASSES = {"cell_input", "cell_output", "math", "MathJax", "headerlink",
 BLOCK_TAGS = {"p", "li", "td", "th", "h1", "h2", "h3", "h4", "h5", "h6", "caption",
               "figcaption", "dt", "dd", "summary", "div", "section", "tr", "table", "ul",
               "ol", "details", "blockquote", "br", "span.caption-text"}
+#: Inline elements whose text is left out but stands for a word of the sentence.
+INLINE_CODE = {"code", "kbd", "samp", "math"}
 VOID = {"br", "img", "hr", "meta", "link", "input", "col", "source", "wbr"}
 
 #: Abbreviations after which a lower-case word does not start a sentence.
@@ -68,6 +70,8 @@ class _Article(HTMLParser):
         skip = tag in SKIP_TAGS or bool(classes & SKIP_CLASSES)
         if tag in BLOCK_TAGS:
             self._flush()
+        if tag in INLINE_CODE and self.in_article and not self._skipping():
+            self.current.append(" CODE ")  # a reader sees a word here, not a gap
         self.stack.append((tag, skip))
 
     def handle_endtag(self, tag):
