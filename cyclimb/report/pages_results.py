@@ -559,7 +559,7 @@ def explorer_page(ctx: Context, notebooks: list[str]) -> dict:
     if ctx.exists(EXPLORER_HTML):
         ctx.read.add(EXPLORER_HTML)
         blocks.append({"kind": "embed", "file": EXPLORER_HTML, "title": "Explore the model",
-                       "height": 1400, "link_text": "Open the explorer on a page of its own",
+                       "height": 1300, "link_text": "Open the explorer on a page of its own",
                        "pdf_text": "The explorer is interactive and lives in the HTML report "
                                    "(the page Explore the model)."})
     else:
