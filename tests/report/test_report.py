@@ -618,6 +618,15 @@ def test_prose_reads_as_prose_on_every_page(built):
     assert _prose_problems(made["html"].parent) == []
 
 
+def test_prose_of_the_built_report():
+    """The same on the report the pipeline built in this checkout (skipped without one)."""
+    html = REPO_DIR / "report" / "_build" / "html"
+    if not (html / "index.html").exists():
+        pytest.skip(f"{html} not built (snakemake -j2 report)")
+    found = _prose_problems(html)
+    assert found == [], f"{len(found)} problems, first: " + "\n".join(found[:15])
+
+
 def test_prose_check_finds_what_it_should():
     """The text check can fail: a code name, a name=value, a lower-case sentence start and
     a number glued to a word are each found; quotations, abbreviations and paths pass."""
