@@ -24,7 +24,7 @@ from .conftest import REPO, snakemake, tracked_copy
 MODEL_READERS = {"sweep", "friction_table", "reach_table", "model_averages", "saddle_scan",
                  "segments_table", "reading_sweeps", "measured_loads", "published_study",
                  "constant_power", "uq_chunk", "uq_sobol", "uncertainty", "explore_notebook",
-                 "linkage_animation", "report_figures", "report"}
+                 "linkage_animation", "linkage_poses", "report_figures", "report"}
 #: Both models on one figure, per family (the reduced config selects figures of each).
 OVERLAYS = {f"{family}_overlay" for family in ("profiles", "acceleration", "cadence", "saddle",
                                                "friction", "validation")}
@@ -39,7 +39,7 @@ READERS = {
     "data/drillis_contini_lengths.csv": MODEL_READERS,
     "data/anthropometry.csv": MODEL_READERS,
     "data/figures.csv": FIGURE_READERS,
-    "data/claims.csv": {"claims", "report", "report_figures", *OVERLAYS},
+    "data/claims.csv": {"claims", "report", "report_figures", "explorer_page", *OVERLAYS},
     "data/subject_responses.csv": {"subjects", "claims", "report"},
     "data/subject_responses.sha256": {"subjects", "claims"},
     "data/table_summary_rows.csv": {"subjects", "report"},
