@@ -159,7 +159,7 @@ def published_blocks(ctx: Context, figures: pd.DataFrame, model: str = "consiste
         text += f"{rec['verdict']}"
         if isinstance(rec.get("passes_at_W"), str) and rec["passes_at_W"]:
             text += (f" (would pass at {rec['passes_at_W']}, fail at {rec['fails_at_W']})"
-                     .replace("at none", "at no power"))
+                     .replace("at none", "at none of the powers tried"))
         if len(flips) and rec["verdict_unit"] in flips.index:
             f = flips.loc[rec["verdict_unit"]]
             text += (f"; of {f['other comparisons']} other comparisons, "

@@ -158,3 +158,19 @@ def measured_inputs(wildcards):
     if wildcards.model != "consistent":
         return []
     return expand("results/validation/consistent/{t}.csv", t=MEASURED_TABLES)
+
+
+def config_sources():
+    """Where `config` came from, in the order Snakemake merged it (each overrides the ones
+    before it, key by key): the Snakefile's `configfile:`, each --configfile, then
+    "--config" for values given on the command line. Paths are relative to the project.
+
+    Snakemake 9 lists the --configfile files first in `workflow.configfiles` (then the
+    `configfile:` ones as they load) but merges them after, so the order is rebuilt here.
+    """
+    cli = [Path(f).absolute() for f in workflow.overwrite_configfiles]
+    own = [f for f in workflow.configfiles if Path(f).absolute() not in cli]
+    if workflow.config_settings.replace_workflow_config:
+        own = []  # --replace-workflow-config discarded them
+    files = [os.path.relpath(f) for f in [*own, *cli]]
+    return files + (["--config"] if workflow.config_settings.config else [])

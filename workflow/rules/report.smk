@@ -1,4 +1,4 @@
-# The report (issue 6): "does the thesis reproduce?" as an HTML book and a PDF, built from
+# The report: "does the thesis reproduce?" as an HTML book and a PDF, built from
 # every table, figure and executed notebook the pipeline makes. `snakemake -j2 report`.
 
 import json
@@ -8,22 +8,6 @@ REPORT_SOURCES = sorted(
 )
 
 EXTRA_TARGETS.extend(["report/_build/html/index.html", "report/_build/report.pdf"])
-
-
-def config_sources():
-    """Where `config` came from, in the order Snakemake merged it (each overrides the ones
-    before it, key by key): the Snakefile's `configfile:`, each --configfile, then
-    "--config" for values given on the command line. Paths are relative to the project.
-
-    Snakemake 9 lists the --configfile files first in `workflow.configfiles` (then the
-    `configfile:` ones as they load) but merges them after, so the order is rebuilt here.
-    """
-    cli = [Path(f).absolute() for f in workflow.overwrite_configfiles]
-    own = [f for f in workflow.configfiles if Path(f).absolute() not in cli]
-    if workflow.config_settings.replace_workflow_config:
-        own = []  # --replace-workflow-config discarded them
-    files = [os.path.relpath(f) for f in [*own, *cli]]
-    return files + (["--config"] if workflow.config_settings.config else [])
 
 
 # The figures the report leads with: Fig 4.36 under every model with the thesis's claimed
