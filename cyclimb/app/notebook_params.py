@@ -151,6 +151,9 @@ CHECKS: dict[str, Callable] = {
 """Checks by parameter name: ``check(name, value, all_values)`` raises
 :class:`NotebookParameterError`."""
 
+#: The parameters that name input tables or folders (checked after the plain values).
+PATHS = frozenset(n for n in CHECKS if n.endswith(("_dir", "_csv", "_sha256")))
+
 #: Per notebook, names whose meaning differs from :data:`CHECKS` (replacing its check).
 SPECIAL: dict[str, dict[str, Callable]] = {
     "uncertainty": {"saddle_pct": _numbers(0.0, 200.0, unit=" %")},
@@ -177,7 +180,11 @@ def check_parameters(notebook: str, namespace: Mapping) -> None:
     """
     special = SPECIAL.get(notebook, {})
     names = [n for n in (*LATE, *CHECKS) if n in namespace]
-    order = sorted(names, key=lambda n: n == "saddle_pct")  # after model and the tables
+    if "saddle_pct" in names and "saddle_pct" not in special:  # its range needs no table
+        _number(0.0, 200.0, low_open=True, unit=" %")("saddle_pct", namespace["saddle_pct"],
+                                                      namespace)
+    # values first, then the tables and folders, then the heights read from those tables
+    order = sorted(names, key=lambda n: (n in PATHS, n == "saddle_pct"))
     for name in order:
         check = special.get(name) or (LATE[name]() if name in LATE else CHECKS[name])
         check(name, namespace[name], namespace)

@@ -58,6 +58,17 @@ def test_missing_saddle_height_lists_the_heights_and_how_to_add_one(sweeps):
         check_parameters("chapter4", chapter4(sweeps, saddle_pct=80))
 
 
+@pytest.mark.parametrize("name,value,words", [
+    ("saddle_pct", -5, "a number in (0, 200] %"),
+    ("family", "nonsense", "choose one of profiles"),
+    ("accel_m_s2", 99, "a number in [-10, 10] m/s^2"),
+])
+def test_a_bad_value_is_named_before_a_missing_table(tmp_path, name, value, words):
+    """A fresh clone has no sweep tables yet: the bad value is still the one reported."""
+    with pytest.raises(NotebookParameterError, match=re.escape(words)):
+        check_parameters("chapter4", chapter4(tmp_path / "not-built", **{name: value}))
+
+
 def test_uncertainty_takes_a_list_of_heights():
     check_parameters("uncertainty", {"saddle_pct": "72,75,100", "models": "consistent"})
     with pytest.raises(NotebookParameterError, match="comma-separated list of numbers"):

@@ -107,7 +107,8 @@ def built_copy(tmp_path_factory):
                                 dirs_exist_ok=True)
     else:  # a fresh clone: the sweep tables chapter4 reads, on the reduced config
         config_args = ["--configfile", "config/ci.yaml"]
-        snakemake("-j2", *config_args, *SWEEP_TARGETS, cwd=root,
+        # targets before --configfile, which takes every following word as a config file
+        snakemake("-j2", *SWEEP_TARGETS, *config_args, cwd=root,
                   env=snakemake_env(PYTHONPATH=str(root)))
     _git(root, "init", "-q")
     _git(root, "add", "-A")
