@@ -17,21 +17,16 @@ from __future__ import annotations
 import json
 import math
 import os
-import shutil
 
 import numpy as np
 import pandas as pd
 import pytest
 
 from cyclimb.io.files import REPO_DIR
+from tests.browser import chrome
 
 pytestmark = pytest.mark.browser
 
-CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
-CHROMEDRIVER = shutil.which("chromedriver") or "/usr/bin/chromedriver"
-FLAGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync", "--no-first-run",
-         "--disable-dev-shm-usage", "--window-size=1400,1600"]
 HTML = REPO_DIR / "report" / "_build" / "html"
 SHOTS = REPO_DIR / "results" / "report"
 MODELS = ("consistent", "printed")
@@ -39,20 +34,8 @@ MODELS = ("consistent", "printed")
 
 @pytest.fixture(scope="module")
 def driver(tmp_path_factory):
-    if not (os.access(CHROMIUM, os.X_OK) and os.access(CHROMEDRIVER, os.X_OK)):
-        pytest.skip(f"headless Chromium not installed ({CHROMIUM}, {CHROMEDRIVER}): "
-                    "apt-get install -y --no-install-recommends chromium chromium-driver")
-    webdriver = pytest.importorskip("selenium.webdriver")
-    from selenium.webdriver.chrome.service import Service
-
-    opts = webdriver.ChromeOptions()
-    opts.binary_location = CHROMIUM
-    for flag in FLAGS:
-        opts.add_argument(flag)
-    opts.add_argument(f"--user-data-dir={tmp_path_factory.mktemp('chromium-profile')}")
-    opts.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
-    drv = webdriver.Chrome(service=Service(CHROMEDRIVER), options=opts)
-    drv.set_page_load_timeout(60)
+    drv = chrome(tmp_path_factory.mktemp("chromium-profile"), window="1400,1600",
+                 logging=("browser", "performance"))
     drv.set_script_timeout(30)
     yield drv
     drv.quit()
@@ -181,10 +164,12 @@ def test_built_report_explorer_moves_with_the_tables(driver, capsys):
         "return Bokeh.documents[0].get_model_by_name('model').labels")]  # config models
     assert sorted(order) == sorted(MODELS)
     times = []
-    state = {"rpm": 0, "accel": 0, "saddle": 0, "angle": 0.0, "model": 0}
+    # the model whose parts and linkage the page shows first (config explore, not index 0)
+    first = driver.execute_script("return Bokeh.documents[0].get_model_by_name('model').active")
+    state = {"rpm": 0, "accel": 0, "saddle": 0, "angle": 0.0, "model": first}
     moves = [("rpm", len(grid["rpm"]) - 1), ("accel", len(grid["accel"]) - 1),
-             ("saddle", 2), ("angle", 135.0), ("model", 1), ("rpm", 1),
-             ("saddle", len(grid["saddle"]) - 1), ("angle", 300.0), ("model", 0)]
+             ("saddle", 2), ("angle", 135.0), ("model", 1 - first), ("rpm", 1),
+             ("saddle", len(grid["saddle"]) - 1), ("angle", 300.0), ("model", first)]
     move(driver, "saddle", 0)
     for name, value in [("rpm", 0), ("accel", 0), ("angle", 0.0)]:
         move(driver, name, value)

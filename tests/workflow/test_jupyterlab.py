@@ -37,16 +37,13 @@ from pathlib import Path
 
 import pytest
 
+from tests.browser import chrome, skip_without_chromium
+
 from .conftest import REPO, job_counts, snakemake, snakemake_env, tracked_copy
 
 pytestmark = [pytest.mark.browser, pytest.mark.slow]
 
 BIN = Path(sys.executable).parent
-CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
-CHROMEDRIVER = shutil.which("chromedriver") or "/usr/bin/chromedriver"
-FLAGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync", "--no-first-run",
-         "--disable-dev-shm-usage", "--window-size=1400,1000"]
 #: Pipeline outputs copied from the checkout (the built state), and those hashed.
 BUILT = ["results", "figures", "logs", ".snakemake", "report/_build"]
 DECLARED = ["figures", "results"]
@@ -93,10 +90,7 @@ SWEEP_TARGETS = ["results/sweeps/consistent/profiles.csv",
 def built_copy(tmp_path_factory):
     """A git repository of the tracked files with the checkout's pipeline outputs, and the
     snakemake dry-run plan there before the student's session."""
-    if not (os.access(CHROMIUM, os.X_OK) and os.access(CHROMEDRIVER, os.X_OK)):
-        pytest.skip(f"headless Chromium not installed ({CHROMIUM}, {CHROMEDRIVER}): "
-                    "apt-get install -y --no-install-recommends chromium chromium-driver")
-    pytest.importorskip("selenium.webdriver")
+    skip_without_chromium()
     root = tracked_copy(tmp_path_factory.mktemp("lab") / "main")
     if (REPO / "results" / "sweeps" / "reach.csv").is_file():
         config_args = []
@@ -169,16 +163,8 @@ def lab(built_copy, tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def driver(tmp_path_factory):
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
-
-    opts = webdriver.ChromeOptions()
-    opts.binary_location = CHROMIUM
-    for flag in FLAGS:
-        opts.add_argument(flag)
-    opts.add_argument(f"--user-data-dir={tmp_path_factory.mktemp('chromium-profile')}")
-    drv = webdriver.Chrome(service=Service(CHROMEDRIVER), options=opts)
-    drv.set_page_load_timeout(120)
+    drv = chrome(tmp_path_factory.mktemp("chromium-profile"), window="1400,1000",
+                 page_load_timeout_s=120)
     yield drv
     drv.quit()
 
