@@ -104,6 +104,21 @@ def parse_rule(text: str) -> Rule:
                      f"'abs(model - value) <= X * value', 'LOW <= model <= HIGH'")
 
 
+
+def _read_table(path: Path, columns):
+    """The table as text cells, and ``fail(i, col, problem)``, which makes the error naming
+    the file, row (1 = header), id and column; raises if a column is missing."""
+    df = pd.read_csv(path, dtype=str, keep_default_na=False)
+    missing = [c for c in columns if c not in df.columns]
+    if missing:
+        raise PublishedValuesError(f"{path.name}: missing column(s) {missing}")
+
+    def fail(i, col, problem):
+        return PublishedValuesError(f"{path.name} row {i + 2} ({df['id'].iloc[i]}), column "
+                                    f"{col!r}: {problem}")
+
+    return df, fail
+
 def load_published(path: str | Path | None = None) -> pd.DataFrame:
     """Read and check ``published_values.csv``; numeric columns as floats.
 
@@ -116,14 +131,7 @@ def load_published(path: str | Path | None = None) -> pd.DataFrame:
         duplicate id, or a value outside [value_low, value_high].
     """
     path = Path(path) if path is not None else data_dir() / "published_values.csv"
-    df = pd.read_csv(path, dtype=str, keep_default_na=False)
-    missing = [c for c in COLUMNS if c not in df.columns]
-    if missing:
-        raise PublishedValuesError(f"{path.name}: missing column(s) {missing}")
-
-    def fail(i, col, problem):
-        return PublishedValuesError(f"{path.name} row {i + 2} ({df['id'].iloc[i]}), column "
-                                    f"{col!r}: {problem}")
+    df, fail = _read_table(path, COLUMNS)
 
     for i, rec in enumerate(df.to_dict(orient="records")):
         for col in REQUIRED:
@@ -290,14 +298,7 @@ def load_protocol(path: str | Path | None = None,
         the power, or ids that are not exactly those of ``published`` (when given).
     """
     path = Path(path) if path is not None else data_dir() / "validation_protocol.csv"
-    df = pd.read_csv(path, dtype=str, keep_default_na=False)
-    missing = [c for c in PROTOCOL_COLUMNS if c not in df.columns]
-    if missing:
-        raise PublishedValuesError(f"{path.name}: missing column(s) {missing}")
-
-    def fail(i, col, problem):
-        return PublishedValuesError(f"{path.name} row {i + 2} ({df['id'].iloc[i]}), column "
-                                    f"{col!r}: {problem}")
+    df, fail = _read_table(path, PROTOCOL_COLUMNS)
 
     for i, rec in enumerate(df.to_dict(orient="records")):
         for col in PROTOCOL_COLUMNS:
