@@ -225,6 +225,11 @@ def _save(driver, path: Path, before: float):
     _wait(driver, lambda d: not _js(d, _DIRTY) and path.stat().st_mtime > before, "the save")
 
 
+_KERNEL_NAME = """return document.querySelector(
+    '.jp-NotebookPanel:not(.lm-mod-hidden) .jp-KernelName, '
+    + '.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Toolbar-kernelName')?.textContent;"""
+
+
 def test_student_session_leaves_sources_and_outputs_alone(built_copy, lab, driver):
     from selenium.webdriver.common.action_chains import ActionChains
     from selenium.webdriver.common.keys import Keys
@@ -238,13 +243,12 @@ def test_student_session_leaves_sources_and_outputs_alone(built_copy, lab, drive
 
     driver.get(f"{url}/lab/tree/chapter4.py?token={TOKEN}")
     _wait(driver, lambda d: len(_js(d, _PROMPTS)) >= 3, "chapter4 to open as a notebook")
+    # The toolbar reads "No Kernel" (and idle) until the session starts: wait for the name.
+    _wait(driver, lambda d: "Python (cyclimb)" in (_js(d, _KERNEL_NAME) or ""),
+          "the notebook's kernel to be Python (cyclimb)")
     _wait(driver, lambda d: _js(d, """return document.querySelector(
         '.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook-ExecutionIndicator')
         ?.getAttribute('data-status');""") == "idle", "the kernel to start")
-    kernel = _js(driver, """return document.querySelector(
-        '.jp-NotebookPanel:not(.lm-mod-hidden) .jp-KernelName, '
-        + '.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Toolbar-kernelName')?.textContent;""")
-    assert kernel and "Python (cyclimb)" in kernel, kernel
 
     # The student changes two parameters at the end of the parameters cell.
     editor = _parameters_editor(driver)
