@@ -56,8 +56,9 @@ def test_explorer_redraws_without_browser():
     ex.set(saddle_pct=75.0, knee_branch="minus")
     assert ex.view.options.knee_branch == "minus" and ex.view.reachable
     t = ex.time_changes("rpm", [20, 40, 60])
-    # a fraction of a second per change on the 2-core CI machine (measured ~0.12 s)
-    assert np.all(t < 1.0)
+    # each change redraws (its time is measured, not asserted: speed lives in benchmarks/)
+    assert t.shape == (3,) and np.all(np.isfinite(t) & (t > 0))
+    assert ex.state.rpm == 60.0
 
 
 def test_animation_bytes_deterministic(tmp_path):
