@@ -82,8 +82,8 @@ def run(args) -> None:
 
     from cyclimb.figures import report_figures
     from cyclimb.figures.style import FULL_WIDTH_IN, save_figure
-    from cyclimb.model import kinematics, reach, solver
-    from cyclimb.model.params import thesis_bike, thesis_rider
+    from cyclimb.model import reach
+    from cyclimb.model.pose import POINTS, pose
 
     plt.style.use("cyclimb.figures.paper")
     claimed = claimed_crossings(pd.read_csv(args.claims, dtype=str, keep_default_na=False))
@@ -109,19 +109,17 @@ def run(args) -> None:
     io.write_csv(pd.DataFrame(conditions), args.conditions)
 
     opts = Options().resolve("consistent")
-    rider, bike = thesis_rider(), thesis_bike()
-    seg = solver.geometry(rider, bike, opts)
-    l_y = float(reach.hip_height(args.diagram_saddle, L=float(seg.L), l_x=bike.l_x, l_c=bike.l_c,
-                                 saddle_definition=opts.saddle_definition))
-    lk = kinematics.linkage(np.radians(args.diagram_angle), 0.0, 0.0, l_c=bike.l_c,
-                            l_f=float(seg.l_f), l_s=float(seg.l_s), l_t=float(seg.l_t),
-                            l_x=bike.l_x, l_y=l_y, foot_reference=opts.foot_reference,
-                            knee_branch=opts.knee_branch)
-    pts = pd.DataFrame([np.zeros(2), lk.P, lk.A, lk.K, lk.Hp], index=list("OPAKH"),
-                       columns=["x_m", "y_m"]).astype(float)
-    angles = {"q1": args.diagram_angle, "phi_f": float(np.degrees(lk.phi_f)),
+    leg = pose(args.diagram_angle, saddle_pct=args.diagram_saddle, model="consistent",
+               options=opts)
+    if np.isnan(leg.l_y):
+        raise reach.SaddleHeightUnreachable(
+            f"--diagram-saddle {args.diagram_saddle:g} %: no hip height has this saddle height "
+            f"under saddle_definition='{opts.saddle_definition}'")
+    pts = pd.DataFrame(leg.points[0], index=list(POINTS), columns=["x_m", "y_m"]).astype(float)
+    angles = {"q1": args.diagram_angle, "phi_f": float(np.degrees(leg.phi_f[0])),
               "q2_reference": 90.0 if opts.foot_reference == "vertical" else 0.0,
-              "theta1": float(np.degrees(lk.theta1)), "theta2": float(np.degrees(lk.theta2))}
+              "theta1": float(np.degrees(leg.theta1[0])),
+              "theta2": float(np.degrees(leg.theta2[0]))}
     fig, ax = plt.subplots(figsize=(4.5, 4.5))
     report_figures.plot_linkage_diagram(ax, pts, angles_deg=angles)
     save_figure(fig, "linkage_diagram", out, registered=False, formats=args.formats)
