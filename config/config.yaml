@@ -34,6 +34,10 @@ sweep:
   # Fig 4.65: range not stated (E-MU); 0-0.05 spans bicycle rolling-resistance values
   # and up, and the relation is linear by eq. 3.15 whatever the range.
   friction_coeff: [0, 0.01, 0.02, 0.03, 0.04, 0.05]
+  # E-REACH: a thesis saddle height the linkage cannot close under a model's default
+  # reading is computed at the nearest reachable height (0.1 % grid) and the tables say so
+  # (saddle_computed_pct); false leaves it unreachable (no moments).
+  substitute_unreachable: true
 
 # The explorer notebook run by the pipeline and the one-revolution animation
 # (figures/animation/linkage_<model>.gif): the Table 5.1 / section 5.3 recommendation for
@@ -52,6 +56,8 @@ explore:
   # linkage at this crank angle (60 deg, as the report's linkage diagram: every segment
   # and angle of Fig 3.4 distinct).
   page_crank_angle_deg: 60
+  # The model whose parts and linkage the page shows first: the physically consistent one.
+  page_model: consistent
 
 # Claim checks (data/claims.csv) beyond the sweep grid.
 claims:
@@ -59,6 +65,8 @@ claims:
   # 4.10, 5.1), at the crank speed of sections 4.6-4.10 (64 rpm, section 4.5).
   saddle_scan:
     rpm: 64
+    # constant crank speed, as Figs 4.40-4.64
+    accel_m_s2: 0
     saddle_pct: [30, 35, 40, 45, 50, 55, 60, 65, 72, 75, 80, 85, 90, 95, 100]
   # Figs 4.69-4.71 state 100 % (figures.saddle_pct, the default reading); the claims are
   # also read at these section-4.6 heights [%].
@@ -77,6 +85,24 @@ constant_power:
 # reaches [%]. The Kautz et al. cadence is published.kautz_cadence_rpm below.
 measured_loads:
   saddle_pct: [72, 75, 80]
+  # Where the Kautz et al. cadence comes from, written beside it in the tables.
+  kautz_cadence_source: "not in the data or the available abstract; the thesis's 64 rpm"
+
+# The model's averages the subjects' ratings are compared with (Tables 3.1-3.6, section
+# 4.10; cyclimb.evidence.model_agreement): at the 64 rpm Tables 3.1-3.2 state, at constant
+# speed (0 m/s^2, the case of Hull & Jorge 1985), at the three heights of Tables 3.1-3.6.
+subjects:
+  model_averages:
+    rpm: 64
+    accel_m_s2: 0
+    saddle_pct: [95, 75, 40]
+
+# The report's own figures: the labelled linkage of section 3.1 (Fig 3.4) at a crank angle
+# where every segment and angle is distinct (60 deg) and at the thesis's most favourable
+# height (75 %, section 4.10), which the consistent model (the diagram's) reaches.
+report:
+  diagram_crank_angle_deg: 60
+  diagram_saddle_pct: 75
 
 # External measured pedal data (issue 5): "" (the default) downloads them from the pinned
 # public addresses of data/external_sources.csv, checks their sha256 and keeps them in

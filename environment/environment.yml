@@ -51,6 +51,7 @@ dependencies:
       - gitdb==4.0.12
       - GitPython==3.2.1
       - greenlet==3.5.6
+      - grimp==3.21
       - h11==0.16.0
       - h5py==3.16.0
       - httpcore==1.0.9

@@ -45,6 +45,8 @@ saddle_pct: str = "72,75,80,85,90,95,100"  # section 4.6 saddle heights [%]
 sweeps_dir: str = "../results/sweeps"  # <model>/averages.csv: the Table 4.1 rider's averages
 inputs: str = "uncertainty_inputs.csv"  # the input table in data/ (config uncertainty.inputs)
 excluded_csv: str = "../scratch/uncertainty/excluded.csv"  # what the sampling rule left out
+rpm: float = 64  # crank speed of the nominal rider (section 4.5's optimum) [rpm]
+reference_saddle_pct: float = 75  # saddle height of the nominal rider (section 4.10) [%]
 
 # %%
 from cyclimb.app.notebook_params import check_parameters
@@ -70,10 +72,11 @@ claims = pd.concat([pd.read_csv(uq / m / "claims.csv") for m in model_list])
 dists = pd.concat([pd.read_csv(uq / m / "distributions.csv") for m in model_list])
 sobol = pd.concat([pd.read_csv(uq / m / "sobol.csv") for m in model_list])
 samples = {m: np.load(uq / m / "samples.npy") for m in model_list}
-# The Table 4.1 rider under each model's defaults at 64 rpm, 0 m/s^2, 75 % (the sweeps).
+# The Table 4.1 rider under each model's defaults at rpm, 0 m/s^2 and reference_saddle_pct
+# (the sweeps).
 nominal = {m: pd.read_csv(Path(sweeps_dir) / m / "averages.csv").query(
-    "cadence_rpm == 64 and accel_m_s2 == 0 and saddle_pct == 75 and friction_coeff == 0")
-    for m in model_list}
+    "cadence_rpm == @rpm and accel_m_s2 == 0 and saddle_pct == @reference_saddle_pct "
+    "and friction_coeff == 0") for m in model_list}
 
 # %% [markdown]
 # ## What the sampling rule left out

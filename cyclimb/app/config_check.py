@@ -11,10 +11,11 @@ still goes wrong. A cadence grid whose start is not below its stop, whose step d
 on the stop or leaves fewer than two points; saddle heights below the crank circle or
 outside every configured model's reachable range (Table 4.1 rider, the models' default
 options); figure conditions the sweep does not compute; figure ids not in
-``data/figures.csv``; a Sobol reference height that some sampled option cannot close; sample
-counts that are not powers of 2; more chunk jobs than :data:`MAX_CHUNKS`. Every mapping is
-read by key, never by position. The first problem raises :class:`ConfigError` with one line
-naming the key, its value and what is allowed.
+``data/figures.csv``; an explorer page model that is not configured; a report diagram
+height the consistent model cannot close; a Sobol reference height that some sampled option
+cannot close; sample counts that are not powers of 2; more chunk jobs than
+:data:`MAX_CHUNKS`. Every mapping is read by key, never by position. The first problem
+raises :class:`ConfigError` with one line naming the key, its value and what is allowed.
 
 :func:`uncertainty_settings` gives the settings the uncertainty rules pass on, with the
 grids the thesis shares between the sweeps and the uncertainty study (cadence grid,
@@ -222,6 +223,24 @@ def _check_saddle_heights(config, reach) -> None:
             ranges = {m: reach.range(m, o) for m, o in defaults.items()}
             fail(key, pct, f"no model of config models can close the linkage there "
                             f"(reachable: {_reach_text(ranges)})")
+
+
+def _check_choices(config) -> None:
+    """Values that must name one of the configured models."""
+    page = config["explore"]["page_model"]
+    if page not in config["models"]:
+        fail("explore.page_model", page, f"choose one of models {show(config['models'])}")
+
+
+def _check_diagram(config, reach) -> None:
+    """The report's linkage diagram is drawn under the consistent model's default reading."""
+    from cyclimb.model.params import Options
+
+    pct = float(config["report"]["diagram_saddle_pct"])
+    opts = Options().resolve("consistent")
+    if pct < reach.lowest(opts) or not reach.closes("consistent", opts, pct):
+        fail("report.diagram_saddle_pct", pct, f"the consistent model (the diagram's) cannot "
+             f"close the linkage there (reachable: {reach.range('consistent', opts)})")
 
 
 def _check_figures(config, figure_ids) -> None:
@@ -472,11 +491,13 @@ def check(config: Mapping, *, figure_ids: Sequence[str] = (), root: str | Path =
         if name in config.get("published", {}):
             config_grid(config["published"][name], f"published.{name}")
     _check_figures(config, figure_ids)
+    _check_choices(config)
     _check_uncertainty(config)
     _check_sizes(config)
     _check_mirror(config, Path(root))
     reach = _Reach(int(config["n_angles"]))
     _check_saddle_heights(config, reach)
+    _check_diagram(config, reach)
     _check_sobol_height(config, reach)
 
 

@@ -53,9 +53,9 @@ def _text(page: dict) -> str:
 
 def test_report_step_shows_the_configuration_it_was_given(checkout, tmp_path):
     src = tmp_path / "src"
-    rc = pipeline.main(["report", "--root", str(checkout), "--src", str(src), "--no-html",
-                        "--no-pdf", "--config", json.dumps(EFFECTIVE),
-                        "--config-files", json.dumps(FILES)])
+    job = {"settings": {"root": str(checkout), "src": str(src), "html": False, "pdf": False,
+                        "config": EFFECTIVE, "config_files": FILES}}
+    rc = pipeline.main(["report", json.dumps(job)])
     assert rc == 0
     page = _colophon(src)
     assert "merged from these sources in this order" in _text(page)
@@ -88,9 +88,10 @@ def test_report_step_shows_the_configuration_it_was_given(checkout, tmp_path):
 
 
 def test_report_step_rejects_a_config_that_is_not_a_mapping(checkout, tmp_path, capsys):
-    rc = pipeline.main(["report", "--root", str(checkout), "--src", str(tmp_path / "src"),
-                        "--no-html", "--no-pdf", "--config", "[1, 2]"])
-    assert rc == 1 and "--config is not a JSON object" in capsys.readouterr().err
+    job = {"settings": {"root": str(checkout), "src": str(tmp_path / "src"), "html": False,
+                        "pdf": False, "config": [1, 2]}}
+    rc = pipeline.main(["report", json.dumps(job)])
+    assert rc == 1 and "settings config is not a mapping" in capsys.readouterr().err
 
 
 def test_without_a_configuration_the_report_reads_config_yaml_and_says_so(checkout, tmp_path):

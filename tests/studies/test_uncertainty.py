@@ -112,13 +112,15 @@ def test_chunked_equals_unchunked(specs, tmp_path):
         chunks = []
         for k in range(n_chunks):
             f = tmp_path / f"{n_chunks}_{k}.npy"
-            pipeline.main(["uq-chunk", "--settings", json.dumps(cfg), "--model", "printed",
-                     "--chunk", str(k), "--out", str(f)])
+            job = {"settings": {**cfg, "model": "printed", "chunk": str(k)},
+                   "output": {"samples": str(f)}}
+            assert pipeline.main(["uq_chunk", json.dumps(job)]) == 0
             chunks.append(str(f))
         c, d, s = (tmp_path / f"{n}_{n_chunks}.csv" for n in ("claims", "dist", "samples"))
-        pipeline.main(["uq-merge", "--model", "printed", "--claims", str(c),
-                       "--distributions", str(d), "--samples", str(s.with_suffix(".npy")),
-                       *chunks[::-1]])
+        job = {"settings": {"model": "printed"}, "input": {"chunks": chunks[::-1]},
+               "output": {"claims": str(c), "distributions": str(d),
+                          "samples": str(s.with_suffix(".npy"))}}
+        assert pipeline.main(["uq_merge", json.dumps(job)]) == 0
         outs[n_chunks] = (c.read_bytes(), d.read_bytes(), s.with_suffix(".npy").read_bytes())
     assert outs[1] == outs[3]
 

@@ -44,10 +44,17 @@ def load(cfg):
     return cc.load(cfg, SCHEMA, REGISTRY, root=REPO)
 
 
-def test_shipped_configs_pass():
-    load(merged())
-    load(merged(CI))
-    load(merged(yaml.safe_load((REPO / "config/full.yaml").read_text())))
+def test_shipped_configs_load_unchanged():
+    """Each shipped config, merged over config.yaml, passes and comes back value for value
+    (nothing retyped, added or dropped), with its own overrides in force."""
+    full = yaml.safe_load((REPO / "config/full.yaml").read_text())
+    for override in ({}, CI, full):
+        cfg = merged(override)
+        loaded = load(copy.deepcopy(cfg))
+        assert json.dumps(loaded, sort_keys=True) == json.dumps(cfg, sort_keys=True)
+    assert load(merged(CI))["sweep"]["cadence_rpm"]["step"] == 5
+    assert load(merged(full))["figures"]["formats"] == ["png", "pdf"]
+    assert set(CI["figures"]["only"]) <= set(cc.figure_ids(REGISTRY))
 
 
 def test_shipped_config_has_no_development_mirror():
@@ -195,9 +202,37 @@ def test_strings_from_nested_config_become_numbers():
     assert cfg["uncertainty"]["inputs"] == "uncertainty_inputs.csv"  # strings stay strings
 
 
-def test_empty_mirror_means_download():
+def test_empty_mirror_means_download(monkeypatch, tmp_path):
+    """"" and null mean download mode: without $CYCLIMB_EXTERNAL_MIRROR no mirror resolves,
+    and fetching a measured file requests its pinned public address into the cache (served
+    here from the local copy) and checks its sha256."""
+    import io as stdio
+
+    from cyclimb.io import external
+
+    shared = snakemake_env().get(external.MIRROR_ENV)
+    if not shared:
+        pytest.skip("no external-data mirror to serve the download (set CYCLIMB_EXTERNAL_MIRROR)")
+    monkeypatch.delenv(external.MIRROR_ENV, raising=False)
+    src = next(s for s in external.sources() if s.url)
+    body = (REPO / shared / src.relative_path).read_bytes()
+    requested = []
+
+    def urlopen(url, timeout):
+        requested.append(url)
+        return stdio.BytesIO(body)
+
+    monkeypatch.setattr(external.urllib.request, "urlopen", urlopen)
     for value in ("", None):
-        load(merged({"external_mirror": value}))
+        cfg = load(merged({"external_mirror": value}))
+        mirror = external.resolve_mirror(cfg["external_mirror"], root=REPO)
+        assert mirror is None
+        cache = tmp_path / repr(value)
+        path = external.fetch(src.id, mirror=mirror, cache_dir=cache)
+        assert requested[-1] == src.url and src.url.startswith("https://")
+        assert path == cache / "external" / src.relative_path
+        assert external.sha256(path) == src.sha256
+    assert len(requested) == 2
 
 
 def test_uncertainty_grids_come_from_the_sweep():
@@ -285,14 +320,14 @@ def test_empty_mirror_on_the_command_line_plans(workdir, tmp_path):
                      "published_study", "results/validation/consistent/measured_status.csv",
                      "results/validation/consistent/published_model_values.csv", cwd=workdir,
                      env=env)
-    assert "pipeline measured --mirror '' --saddle" in proc.stdout
-    assert "--mirror '' --published" in proc.stdout
+    assert _jobs(proc.stdout, "measured")[0]["settings"]["mirror"] == ""
+    assert _jobs(proc.stdout, "published")[0]["settings"]["mirror"] == ""
     some = tmp_path / "some_mirror"
     shutil.copytree(shared, some)
     env["CYCLIMB_EXTERNAL_MIRROR"] = str(some)  # the variable names the mirror
     proc = snakemake("-n", "-p", "--forcerun", "measured_loads",
                      "results/validation/consistent/measured_status.csv", cwd=workdir, env=env)
-    assert f"pipeline measured --mirror {some} --saddle" in proc.stdout
+    assert _jobs(proc.stdout, "measured")[0]["settings"]["mirror"] == str(some)
 
 
 @pytest.mark.parametrize("how", ["env", "config"])
@@ -346,9 +381,15 @@ def test_bad_value_stops_snakemake_with_one_line(workdir, override, message):
     assert [p for p in after if p not in before] == []
 
 
-def _report_command(stdout: str) -> list[str]:
-    line = next(ln for ln in stdout.splitlines() if "cyclimb.app.pipeline report" in ln)
-    return shlex.split(line.split(":", 1)[1].split(">")[0])
+def _jobs(stdout: str, step: str) -> list[dict]:
+    """The JSON jobs of the printed shell commands (snakemake -p) that run ``step``."""
+    jobs = []
+    for line in stdout.splitlines():
+        if f"cyclimb.app.pipeline {step} " in line:
+            words = shlex.split(line.split(":", 1)[1].split(" > ")[0])
+            jobs.append(json.loads(words[words.index(step) + 1]))
+    assert jobs, f"no {step} job planned"
+    return jobs
 
 
 def test_report_rule_passes_the_effective_config_and_its_files(workdir):
@@ -357,10 +398,9 @@ def test_report_rule_passes_the_effective_config_and_its_files(workdir):
     --configfile files first in workflow.configfiles; the rule puts them in merge order)."""
     proc = snakemake("-n", "-p", "report/_build/report.pdf", "--configfile", "config/ci.yaml",
                      "--config", "n_angles=36", cwd=workdir)
-    words = _report_command(proc.stdout)
-    config = json.loads(words[words.index("--config") + 1])
-    assert json.loads(words[words.index("--config-files") + 1]) == [
-        "config/config.yaml", "config/ci.yaml", "--config"]
+    [job] = _jobs(proc.stdout, "report")
+    config = job["settings"]["config"]
+    assert job["settings"]["config_files"] == ["config/config.yaml", "config/ci.yaml", "--config"]
     assert config["n_angles"] == 36
     assert config["figures"]["only"] == CI["figures"]["only"]  # from ci.yaml
     assert config["sweep"]["cadence_rpm"] == CI["sweep"]["cadence_rpm"] != BASE["sweep"][
@@ -371,10 +411,10 @@ def test_report_rule_passes_the_effective_config_and_its_files(workdir):
     assert config["uncertainty"]["monte_carlo"]["seed"] == BASE["uncertainty"]["monte_carlo"][
         "seed"]
     assert config["uncertainty"]["claims"] == BASE["uncertainty"]["claims"]
-    words = _report_command(snakemake("-n", "-p", "report/_build/report.pdf",
-                                      cwd=workdir).stdout)
-    assert json.loads(words[words.index("--config-files") + 1]) == ["config/config.yaml"]
-    assert json.loads(words[words.index("--config") + 1])["sweep"] == BASE["sweep"]
+    [job] = _jobs(snakemake("-n", "-p", "report/_build/report.pdf", cwd=workdir).stdout,
+                  "report")
+    assert job["settings"]["config_files"] == ["config/config.yaml"]
+    assert job["settings"]["config"]["sweep"] == BASE["sweep"]
 
 
 # ------------------------------------------------------------------------ config files

@@ -1,6 +1,6 @@
 """Every data file a rule reads is its declared input: editing one reruns exactly its readers.
 
-``READERS`` names, for each file of ``data/``, the rules whose code reads it (the report
+``READERS`` names, for each file of ``data/``, the rules whose code can read it (the report
 hashes every ``data/*.csv`` in its colophon); documentation files are read by no rule.
 One ``snakemake -n --forceall`` lists every job's inputs: the rules that declare each file
 must be exactly its readers. Then, on a copy made to look built (every output of the
@@ -21,39 +21,50 @@ import pytest
 
 from .conftest import REPO, snakemake, tracked_copy
 
-MODEL_READERS = {"sweep", "friction_table", "reach_table", "model_averages", "saddle_scan",
-                 "segments_table", "reading_sweeps", "measured_loads", "published_study",
-                 "constant_power", "uq_chunk", "uq_sobol", "uncertainty", "explore_notebook",
-                 "linkage_animation", "linkage_poses", "report_figures", "report"}
+#: The rules whose code can read the model's tables (Table 4.1, the segment lengths of eqs
+#: 3.113-3.116, the anthropometric tables): every step that imports the model, and every
+#: notebook, whose parameter check imports cyclimb.model.params for the model names.
+NOTEBOOK_FIGURES = {f"{family}_figures" for family in ("profiles", "acceleration", "cadence",
+                                                       "saddle", "friction")}
+MODEL_STEPS = {"sweep", "friction_table", "reach_table", "model_averages", "saddle_scan",
+               "segments_table", "reading_sweeps", "measured_loads", "published_study",
+               "constant_power"}
+MODEL_READERS = {*MODEL_STEPS, "uq_chunk", "uq_merge", "uq_sobol", "uncertainty",
+                 "explore_notebook", "linkage_animation", "linkage_poses", "explorer_page",
+                 "report_figures", "report", "claims", "subjects", "validation",
+                 *NOTEBOOK_FIGURES}
 #: Both models on one figure, per family (the reduced config selects figures of each).
 OVERLAYS = {f"{family}_overlay" for family in ("profiles", "acceleration", "cadence", "saddle",
                                                "friction", "validation")}
-FIGURE_READERS = {"profiles_figures", "acceleration_figures", "cadence_figures",
-                  "saddle_figures", "friction_figures", "figure_index", "subjects",
-                  "validation", "uncertainty", "explore_notebook", "linkage_animation",
+FIGURE_READERS = {*NOTEBOOK_FIGURES, "figure_index", "subjects", "validation", "uncertainty",
+                  "explore_notebook", "linkage_animation", "linkage_poses", "explorer_page",
                   "report_figures", "report", *OVERLAYS}
 
-#: data/ file -> the rules that read it (the report hashes every data/*.csv in its colophon).
+#: data/ file -> the rules whose code can read it (cyclimb.app.code_inputs: the tables the
+#: modules a step imports name; the report hashes every data/*.csv in its colophon).
 READERS = {
     "data/table4_1_parameters.csv": MODEL_READERS,
     "data/drillis_contini_lengths.csv": MODEL_READERS,
     "data/anthropometry.csv": MODEL_READERS,
+    # Table 4.1's stated saddle range (cyclimb.model.readings), for the reach table's coverage
+    "data/table4_1_sweeps.csv": {*MODEL_STEPS, "report"},
     "data/figures.csv": FIGURE_READERS,
-    "data/claims.csv": {"claims", "report", "report_figures", "explorer_page", *OVERLAYS},
+    "data/claims.csv": {"claims", "report", "report_figures", "explorer_page", "linkage_poses",
+                        "figure_index", *OVERLAYS},
     "data/subject_responses.csv": {"subjects", "claims", "report"},
     "data/subject_responses.sha256": {"subjects", "claims"},
     "data/table_summary_rows.csv": {"subjects", "report"},
-    "data/external_sources.csv": {"measured_loads", "published_study", "report"},
+    "data/external_sources.csv": {"measured_loads", "published_study", "constant_power",
+                                  "report"},
     "data/published_values.csv": {"published_study", "validation", "report"},
     "data/validation_protocol.csv": {"validation", "report"},
-    "data/uncertainty_inputs.csv": {"uq_chunk", "uq_sobol", "uncertainty", "report"},
-    "data/reference_curves/pending.csv": {"validation", *OVERLAYS},
-    "data/reference_curves/schema.json": {"validation"},
+    "data/uncertainty_inputs.csv": {"uq_chunk", "uq_merge", "uq_sobol", "uncertainty", "report"},
+    "data/reference_curves/pending.csv": {"validation", "figure_index", *OVERLAYS},
+    "data/reference_curves/schema.json": {"validation", "figure_index", *OVERLAYS},
     "data/errata.csv": {"report"},
     "data/equations.csv": {"report"},
     "data/errata_kinds.csv": {"report"},
     "data/bikefit_rules.csv": {"report"},  # read by `cyclimb fit`, not by a rule
-    "data/table4_1_sweeps.csv": {"report"},
     "data/thesis_quotes.csv": {"report"},  # figure captions and sentences, with line numbers
     "data/thesis_equations.csv": {"report"},  # the model page's equations
 }

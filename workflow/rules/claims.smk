@@ -5,8 +5,7 @@ EXTRA_TARGETS.append("results/claims/summary.csv")
 
 rule reading_sweeps:
     input:
-        code=STUDY_CODE,
-        data=MODEL_DATA,
+        **step_inputs("readings"),
     output:
         profiles="results/sweeps/{model}/readings/profiles.csv",
         averages="results/sweeps/{model}/readings/averages.csv",
@@ -16,46 +15,32 @@ rule reading_sweeps:
     conda:
         CONDA_ENV
     params:
-        profile_rpm=_csv(config["sweep"]["profile_rpm"]),
-        profile_accel=_csv(config["sweep"]["profile_accel_m_s2"]),
-        accel=_csv(config["sweep"]["accel_m_s2"]),
-        saddle=_csv(config["sweep"]["saddle_pct"]),
-        # the grid by name (the order of the keys in a config file does not matter)
-        cadence_start=config["sweep"]["cadence_rpm"]["start"],
-        cadence_stop=config["sweep"]["cadence_rpm"]["stop"],
-        cadence_step=config["sweep"]["cadence_rpm"]["step"],
-        friction=config["figures"]["friction_coeff"],
-        angles=config["n_angles"],
-        scan_rpm=config["claims"]["saddle_scan"]["rpm"],
-        scan_saddle=_csv(config["claims"]["saddle_scan"]["saddle_pct"]),
+        job=step_job(
+            {
+                **SWEEP_GRID,
+                "friction_coeff": config["figures"]["friction_coeff"],
+                "n_angles": config["n_angles"],
+                "scan_rpm": config["claims"]["saddle_scan"]["rpm"],
+                "scan_saddle_pct": config["claims"]["saddle_scan"]["saddle_pct"],
+            }
+        ),
     shell:
-        "python -m cyclimb.app.pipeline readings --model {wildcards.model} "
-        "--profile-rpm {params.profile_rpm} --profile-accel {params.profile_accel} "
-        "--accel {params.accel} --saddle {params.saddle} --cadence-start {params.cadence_start} "
-        "--cadence-stop {params.cadence_stop} --cadence-step {params.cadence_step} "
-        "--scan-rpm {params.scan_rpm} --scan-saddle {params.scan_saddle} "
-        "--friction {params.friction} --angles {params.angles} "
-        "--profiles {output.profiles:q} --averages {output.averages:q} --scan {output.scan:q} "
-        "> {log} 2>&1"
+        step("readings")
 
 
 rule claims:
     input:
         **RESPONSES,
+        **step_inputs(notebook="claims"),
         nb="results/notebooks/src/claims.ipynb",
-        profiles=expand("results/sweeps/{model}/profiles.csv", model=MODELS),
-        averages=expand("results/sweeps/{model}/averages.csv", model=MODELS),
-        saddle_scan=expand("results/sweeps/{model}/saddle_scan.csv", model=MODELS),
-        segments="results/sweeps/segments.csv",
-        readings=expand(
-            "results/sweeps/{model}/readings/{t}.csv",
-            model=MODELS,
-            t=["profiles", "averages", "scan"],
-        ),
-        friction="results/sweeps/friction.csv",
-        reach="results/sweeps/reach.csv",
+        profiles=expand(rules.sweep.output.profiles, model=MODELS),
+        averages=expand(rules.sweep.output.averages, model=MODELS),
+        saddle_scan=expand(rules.saddle_scan.output.scan, model=MODELS),
+        segments=rules.segments_table.output.segments,
+        readings=expand(rules.reading_sweeps.output, model=MODELS),
+        friction=rules.friction_table.output.friction,
+        reach=rules.reach_table.output.reach,
         ledger="data/claims.csv",
-        code=EVIDENCE_CODE,
     output:
         nb="results/notebooks/claims.ipynb",
         results="results/claims/claims_results.csv",

@@ -7,7 +7,10 @@ import sys
 from pathlib import Path
 
 import csv
+import json
 
+from cyclimb.app import code_inputs
+from cyclimb.app import pipeline as pipeline_steps
 from cyclimb.io.external import resolve_mirror
 
 # figures.only (optional) restricts a run to some figure ids, e.g. the CI config.
@@ -36,21 +39,8 @@ MODELS = config["models"]
 FAMILIES = ["profiles", "acceleration", "cadence", "saddle", "friction"]
 
 
-# Code that results depend on, by layer (Snakemake does not track imports): a rule lists
-# the layers it runs, so the lists follow the package layout instead of being kept by hand.
-def layer_code(*layers):
-    """Source files (.py, .mplstyle) of the named ``cyclimb`` subpackages, sorted."""
-    return sorted(
-        str(p)
-        for layer in layers
-        for p in Path("cyclimb", layer).rglob("*")
-        if p.suffix in (".py", ".mplstyle")
-    )
-
-
-# Data tables the code reads at run time, declared as inputs so that editing or deleting
-# one reruns (or stops) exactly the rules that read it. The model reads Table 4.1, the
-# segment lengths of eqs 3.113-3.116 and the anthropometric tables (cyclimb.io.files).
+# Data tables every model step reads (Table 4.1, the segment lengths of eqs 3.113-3.116,
+# the anthropometric tables; cyclimb.io.files): the rules derive theirs (step_inputs).
 MODEL_DATA = [
     "data/table4_1_parameters.csv",
     "data/drillis_contini_lengths.csv",
@@ -62,13 +52,67 @@ RESPONSES = {
     "responses": "data/subject_responses.csv",
     "responses_sha256": "data/subject_responses.sha256",
 }
-MODEL_CODE = layer_code("io", "model")
-STUDY_CODE = [*layer_code("io", "model", "studies"), "cyclimb/app/pipeline.py"]
-EVIDENCE_CODE = layer_code("io", "evidence")
-FIGURE_CODE = [*layer_code("io", "figures"), "data/figures.csv"]
-REPORT_CODE = layer_code("io", "evidence", "figures", "report")
 # Everything else a stage adds to rule all (stats, validation, claims, report ...).
 EXTRA_TARGETS = []
+
+
+# ------------------------------------------------------------------ the step contract
+# Every step is a function of (settings, named inputs, named outputs). A rule that runs a
+# step of cyclimb.app.steps writes its interface once:
+#     input:  **step_inputs("sweep"), other=...,     (code and data derived from imports)
+#     params: job=step_job({"n_angles": ...}),       (the settings, from config)
+#     shell:  step("sweep")
+# A notebook rule takes the same code and data inputs (step_inputs(notebook="name")) and
+# passes its parameters with papermill -p (papermill() below).
+
+
+def step_inputs(step=None, notebook=None, modules=()):
+    """The code and data inputs of a step: the files of every ``cyclimb`` module the step's
+    module (cyclimb.app.pipeline.STEPS) or the notebook notebooks/NAME.py imports, and the
+    data/ files those modules name (cyclimb.app.code_inputs)."""
+    names = [*modules]
+    if step is not None:
+        names += ["cyclimb.app.pipeline", pipeline_steps.module_of(step)]
+    path = None if notebook is None else f"notebooks/{notebook}.py"
+    return code_inputs.step_inputs(*names, notebook=path)
+
+
+def _named(files, skip):
+    """A rule's named input or output files as {name: path or [paths]}."""
+    return {
+        name: str(value) if isinstance(value, str) else [str(v) for v in value]
+        for name, value in files.items()
+        if name not in skip
+    }
+
+
+def step_job(settings=None, skip=("code", "data")):
+    """params.job of a step: one JSON object of the settings (``settings`` with the job's
+    wildcards) and the rule's named inputs (but ``skip``, the ones the step reads through
+    the package) and outputs, as cyclimb.app.pipeline reads it. Snakemake records it, so a
+    changed value reruns the step."""
+
+    def job(wildcards, input, output):
+        values = {**(settings or {}), **dict(wildcards.items())}
+        return json.dumps(
+            {
+                "settings": values,
+                "input": _named(input, skip),
+                "output": _named(output, ()),
+            },
+            sort_keys=True,
+        )
+
+    return job
+
+
+def step(name, threads=False):
+    """Shell command of a rule that runs step ``name`` with its params.job (and, with
+    ``threads``, the job's cores)."""
+    cores = " --threads {threads}" if threads else ""
+    return (
+        f"python -m cyclimb.app.pipeline {name} {{params.job:q}}{cores} > {{log}} 2>&1"
+    )
 
 
 def final_targets():

@@ -10,9 +10,8 @@ EXTRA_TARGETS.extend(expand("figures/animation/linkage_{model}.gif", model=MODEL
 
 rule explore_notebook:
     input:
+        **step_inputs(notebook="explore"),
         nb="results/notebooks/src/explore.ipynb",
-        data=MODEL_DATA,
-        code=["cyclimb/app/explore.py", *STUDY_CODE, *FIGURE_CODE],
     output:
         nb="results/notebooks/explore.ipynb",
         png="figures/explore/explorer.png",
@@ -33,8 +32,7 @@ rule explore_notebook:
 
 rule linkage_animation:
     input:
-        data=MODEL_DATA,
-        code=["cyclimb/app/explore.py", *STUDY_CODE, *FIGURE_CODE],
+        **step_inputs(modules=["cyclimb.app.explore"]),
     output:
         "figures/animation/linkage_{model}.gif",
     log:
@@ -60,8 +58,7 @@ rule linkage_animation:
 # height and acceleration, and config explore.page_crank_angle_deg.
 rule linkage_poses:
     input:
-        code=STUDY_CODE,
-        data=MODEL_DATA,
+        **step_inputs(modules=["cyclimb.app.explore_page"]),
     output:
         "results/explore/{model}/poses.csv",
     log:
@@ -78,13 +75,12 @@ rule linkage_poses:
 
 rule explorer_page:
     input:
-        profiles=expand("results/sweeps/{model}/profiles.csv", model=MODELS),
-        averages=expand("results/sweeps/{model}/averages.csv", model=MODELS),
-        poses=expand("results/explore/{model}/poses.csv", model=MODELS),
-        reach="results/sweeps/reach.csv",
+        **step_inputs(modules=["cyclimb.app.explore_page"]),
+        profiles=expand(rules.sweep.output.profiles, model=MODELS),
+        averages=expand(rules.sweep.output.averages, model=MODELS),
+        poses=expand(rules.linkage_poses.output, model=MODELS),
+        reach=rules.reach_table.output.reach,
         claims="data/claims.csv",
-        code=[*MODEL_CODE, *REPORT_CODE, "cyclimb/app/explore_page.py",
-              "cyclimb/app/report_figures.py"],
     output:
         "results/explore/explorer.html",
     log:
@@ -97,8 +93,8 @@ rule explorer_page:
         saddle=config["figures"]["saddle_pct"],
         accel=config["figures"]["accel_m_s2"],
         angle=EXPLORE["page_crank_angle_deg"],
-        # the parts and linkage shown first: the physically consistent model's
-        model="consistent" if "consistent" in MODELS else MODELS[0],
+        # the model whose parts and linkage show first
+        model=EXPLORE["page_model"],
     shell:
         "python -m cyclimb.app.explore_page page --models {params.models} "
         "--profiles {input.profiles:q} --averages {input.averages:q} --poses {input.poses:q} "

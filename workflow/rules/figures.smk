@@ -6,16 +6,14 @@ for _family in FAMILIES:
         name:
             f"{_family}_figures"
         input:
+            **step_inputs(notebook="chapter4"),
             nb="results/notebooks/src/chapter4.ipynb",
-            profiles="results/sweeps/{model}/profiles.csv",
-            averages="results/sweeps/{model}/averages.csv",
+            profiles=rules.sweep.output.profiles,
+            averages=rules.sweep.output.averages,
             # every model's tables: the two models' figures share axis limits
-            compare=expand(
-                "results/sweeps/{m}/{t}.csv", m=MODELS, t=["profiles", "averages"]
-            ),
-            friction="results/sweeps/friction.csv",
-            reach="results/sweeps/reach.csv",
-            code=FIGURE_CODE,
+            compare=expand(rules.sweep.output, model=MODELS),
+            friction=rules.friction_table.output.friction,
+            reach=rules.reach_table.output.reach,
         output:
             nb=f"results/notebooks/{{model}}/{_family}.ipynb",
             status=f"results/figstatus/{{model}}/{_family}.csv",
@@ -60,13 +58,13 @@ for _family in OVERLAY_FAMILIES:
         name:
             f"{_family}_overlay"
         input:
-            profiles=expand("results/sweeps/{model}/profiles.csv", model=MODELS),
-            averages=expand("results/sweeps/{model}/averages.csv", model=MODELS),
-            friction="results/sweeps/friction.csv",
-            reach="results/sweeps/reach.csv",
+            **step_inputs("overlay"),
+            profiles=expand(rules.sweep.output.profiles, model=MODELS),
+            averages=expand(rules.sweep.output.averages, model=MODELS),
+            friction=rules.friction_table.output.friction,
+            reach=rules.reach_table.output.reach,
             claims="data/claims.csv",
             references="data/reference_curves/pending.csv",
-            code=[*FIGURE_CODE, *EVIDENCE_CODE, "cyclimb/app/pipeline.py"],
         output:
             status=f"results/figstatus/both/{_family}.csv",
             figs=expand(
@@ -77,21 +75,19 @@ for _family in OVERLAY_FAMILIES:
         conda:
             CONDA_ENV
         params:
-            family=_family,  # a value, bound now (the shell string is formatted later)
-            models=",".join(MODELS),
-            saddle=config["figures"]["saddle_pct"],
-            accel=config["figures"]["accel_m_s2"],
-            friction=config["figures"]["friction_coeff"],
-            only=",".join(THESIS_FIGURES[_family]),
-            sweeps=lambda wc, input: os.path.dirname(input.friction),
-            out_dir=lambda wc, output: os.path.dirname(output.figs[0]),
-            formats=FORMATS_ARG,
+            job=step_job(
+                {
+                    "family": _family,
+                    "models": MODELS,
+                    "saddle_pct": config["figures"]["saddle_pct"],
+                    "accel_m_s2": config["figures"]["accel_m_s2"],
+                    "friction_coeff": config["figures"]["friction_coeff"],
+                    "only": THESIS_FIGURES[_family],
+                    "formats": FORMATS,
+                }
+            ),
         shell:
-            "python -m cyclimb.app.pipeline overlay --family {params.family} "
-            "--models {params.models} --sweeps-dir {params.sweeps:q} --saddle {params.saddle} "
-            "--accel {params.accel} --friction {params.friction} --only '{params.only}' "
-            "--out-dir {params.out_dir:q} --formats {params.formats} "
-            "--status {output.status:q} > {log} 2>&1"
+            step("overlay")
 
 
 FIGURE_STATUS = expand(
@@ -103,16 +99,16 @@ FIGURE_STATUS = expand(
 
 rule figure_index:
     input:
+        **step_inputs("index"),
         status=lambda wc: FIGURE_STATUS,
         registry="data/figures.csv",
     output:
-        "figures/index.csv",
+        index="figures/index.csv",
     log:
         "logs/figure_index.log",
     conda:
         CONDA_ENV
     params:
-        models=",".join([*MODELS, "both"]),
+        job=step_job({"models": [*MODELS, "both"]}),
     shell:
-        "python -m cyclimb.app.pipeline index --models {params.models} --out {output:q} "
-        "{input.status:q} > {log} 2>&1"
+        step("index")

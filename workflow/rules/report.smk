@@ -1,8 +1,6 @@
 # The report: "does the thesis reproduce?" as an HTML book and a PDF, built from
 # every table, figure and executed notebook the pipeline makes. `snakemake -j2 report`.
 
-import json
-
 REPORT_SOURCES = sorted(
     str(p) for p in Path("report").iterdir() if p.is_file() and p.name != "README.md"
 )
@@ -14,11 +12,11 @@ EXTRA_TARGETS.extend(["report/_build/html/index.html", "report/_build/report.pdf
 # crossings marked (the first screen), and the labelled linkage of section 3.1 (model page).
 rule report_figures:
     input:
-        averages=expand("results/sweeps/{model}/averages.csv", model=MODELS),
-        reach="results/sweeps/reach.csv",
+        **step_inputs(modules=["cyclimb.app.report_figures"]),
+        averages=expand(rules.sweep.output.averages, model=MODELS),
+        reach=rules.reach_table.output.reach,
         claims="data/claims.csv",
-        data=MODEL_DATA,  # the labelled linkage is drawn from the model's geometry
-        code=[*MODEL_CODE, *FIGURE_CODE, "cyclimb/app/report_figures.py"],
+        # the labelled linkage is drawn from the model's geometry (model data)
     output:
         figs=expand(
             "figures/report/{f}.{ext}",
@@ -34,10 +32,8 @@ rule report_figures:
         out_dir=lambda wildcards, output: os.path.dirname(output.figs[0]),
         formats=FORMATS_ARG,
         saddle=config["figures"]["saddle_pct"],
-        # 60 deg: every segment and angle of Fig 3.4 is distinct; 75 %: the thesis's most
-        # favourable height (section 4.10), reachable under both models
-        angle=60,
-        diagram_saddle=75,
+        angle=config["report"]["diagram_crank_angle_deg"],
+        diagram_saddle=config["report"]["diagram_saddle_pct"],
     shell:
         "python -m cyclimb.app.report_figures --claims {input.claims:q} "
         "--reach {input.reach:q} --saddle {params.saddle} --diagram-angle {params.angle} "
@@ -53,7 +49,7 @@ rule report:
         citation="CITATION.cff",  # the colophon says how to cite it
         config=sorted(str(p) for p in Path("config").glob("*.yaml")),
         sources=REPORT_SOURCES,
-        code=REPORT_CODE,
+        code=step_inputs("report")["code"],
     output:
         html="report/_build/html/index.html",
         pdf="report/_build/report.pdf",
@@ -62,11 +58,14 @@ rule report:
     conda:
         CONDA_ENV
     params:
-        src="results/report_src",
-        out=lambda wildcards, output: str(Path(output.pdf).parent.parent),
         # the configuration this run used, for the colophon (and a rerun when it changes)
-        config=json.dumps(config, sort_keys=True),
-        config_files=json.dumps(config_sources()),
+        job=step_job(
+            {
+                "src": "results/report_src",
+                "config": config,
+                "config_files": config_sources(),
+            },
+            skip=("code", "data", "products", "citation", "config", "sources"),
+        ),
     shell:
-        "python -m cyclimb.app.pipeline report --src {params.src:q} --out {params.out:q} "
-        "--config {params.config:q} --config-files {params.config_files:q} > {log} 2>&1"
+        step("report")

@@ -18,32 +18,32 @@ EXTRA_TARGETS.append("results/notebooks/subjects.ipynb")
 
 rule model_averages:
     input:
-        code=STUDY_CODE,
-        data=MODEL_DATA,
+        **step_inputs("model_averages"),
     output:
-        "results/stats/model_averages.csv",
+        averages="results/stats/model_averages.csv",
     log:
         "logs/model_averages.log",
     conda:
         CONDA_ENV
     params:
-        # Tables 3.1-3.2 state 64 rpm; heights of Tables 3.1-3.6 (95, 75, 40 %).
-        rpm=64,
-        accel=0,
-        saddle="95,75,40",
-        angles=config["n_angles"],
+        job=step_job(
+            {
+                **config["subjects"]["model_averages"],
+                "models": MODELS,
+                "n_angles": config["n_angles"],
+            }
+        ),
     shell:
-        "python -m cyclimb.app.pipeline model-averages --rpm {params.rpm} --accel {params.accel} "
-        "--saddle {params.saddle} --angles {params.angles} --out {output:q} > {log} 2>&1"
+        step("model_averages")
 
 
 rule subjects:
     input:
         **RESPONSES,
+        **step_inputs(notebook="subjects"),
         nb="results/notebooks/src/subjects.ipynb",
         summary_rows="data/table_summary_rows.csv",
-        averages="results/stats/model_averages.csv",
-        code=[*EVIDENCE_CODE, *FIGURE_CODE],
+        averages=rules.model_averages.output.averages,
     output:
         nb="results/notebooks/subjects.ipynb",
         tables=expand("results/stats/{t}.csv", t=STATS_TABLES),

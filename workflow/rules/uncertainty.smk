@@ -10,11 +10,7 @@
 # The settings are config["uncertainty"] (validated with the rest of the config by the
 # Snakefile) plus the grids it shares with the sweeps (config_check.uncertainty_settings).
 
-import json
-
 UQ = config_check.uncertainty_settings(config)
-UQ_SETTINGS = json.dumps(UQ, sort_keys=True)
-UQ_CODE = STUDY_CODE
 UQ_TABLES = ["claims", "distributions", "sobol"]
 
 EXTRA_TARGETS.append("results/notebooks/uncertainty.ipynb")
@@ -26,11 +22,10 @@ wildcard_constraints:
 
 rule uq_chunk:
     input:
+        **step_inputs("uq_chunk"),
         inputs=f"data/{UQ['inputs']}",
-        data=MODEL_DATA,
-        code=UQ_CODE,
     output:
-        "results/uncertainty/{model}/chunks/{chunk}.npy",
+        samples="results/uncertainty/{model}/chunks/{chunk}.npy",
     log:
         "logs/uncertainty/{model}/chunk_{chunk}.log",
     group:
@@ -41,16 +36,16 @@ rule uq_chunk:
         mem_mb=2000,
         runtime=60,
     params:
-        settings=UQ_SETTINGS,
+        job=step_job(UQ),
     shell:
-        "python -m cyclimb.app.pipeline uq-chunk --settings {params.settings:q} "
-        "--model {wildcards.model} --chunk {wildcards.chunk} --out {output:q} > {log} 2>&1"
+        step("uq_chunk")
 
 
 rule uq_merge:
     input:
-        lambda wc: expand(
-            "results/uncertainty/{model}/chunks/{chunk}.npy",
+        **step_inputs("uq_merge"),
+        chunks=lambda wc: expand(
+            rules.uq_chunk.output.samples,
             model=wc.model,
             chunk=range(UQ["monte_carlo"]["n_chunks"]),
         ),
@@ -62,19 +57,18 @@ rule uq_merge:
         "logs/uncertainty/{model}/merge.log",
     conda:
         CONDA_ENV
+    params:
+        job=step_job(),
     shell:
-        "python -m cyclimb.app.pipeline uq-merge --model {wildcards.model} "
-        "--claims {output.claims:q} --distributions {output.distributions:q} "
-        "--samples {output.samples:q} {input:q} > {log} 2>&1"
+        step("uq_merge")
 
 
 rule uq_sobol:
     input:
+        **step_inputs("uq_sobol"),
         inputs=f"data/{UQ['inputs']}",
-        data=MODEL_DATA,
-        code=UQ_CODE,
     output:
-        "results/uncertainty/{model}/sobol.csv",
+        sobol="results/uncertainty/{model}/sobol.csv",
     log:
         "logs/uncertainty/{model}/sobol.log",
     conda:
@@ -83,23 +77,21 @@ rule uq_sobol:
     resources:
         mem_mb=2000,
     params:
-        settings=UQ_SETTINGS,
+        job=step_job(UQ),
     shell:
-        "python -m cyclimb.app.pipeline uq-sobol --settings {params.settings:q} "
-        "--model {wildcards.model} --jobs {threads} --out {output:q} > {log} 2>&1"
+        step("uq_sobol", threads=True)
 
 
 rule uncertainty:
     input:
+        **step_inputs(notebook="uncertainty"),
         nb="results/notebooks/src/uncertainty.ipynb",
         inputs=f"data/{UQ['inputs']}",
-        data=MODEL_DATA,  # the sampling rule's table closes the Table 4.1 rider's linkage
         tables=expand(
             "results/uncertainty/{model}/{t}.csv", model=UQ["models"], t=UQ_TABLES
         ),
-        samples=expand("results/uncertainty/{model}/samples.npy", model=UQ["models"]),
-        averages=expand("results/sweeps/{model}/averages.csv", model=UQ["models"]),
-        code=[*FIGURE_CODE, *UQ_CODE],
+        samples=expand(rules.uq_merge.output.samples, model=UQ["models"]),
+        averages=expand(rules.sweep.output.averages, model=UQ["models"]),
     output:
         nb="results/notebooks/uncertainty.ipynb",
         excluded="results/uncertainty/excluded.csv",
@@ -119,6 +111,8 @@ rule uncertainty:
         models=",".join(UQ["models"]),
         inputs=UQ["inputs"],
         saddle=",".join(str(s) for s in UQ["conditions"]["saddle_pct"]),
+        rpm=UQ["conditions"]["claim_rpm"],
+        reference_saddle=UQ["conditions"]["sobol_saddle_pct"],
         formats=FORMATS_ARG,
     shell:
         papermill(
@@ -126,5 +120,6 @@ rule uncertainty:
             "-p fig_dir {params.fig_dir:q} "
             "-p models {params.models} -p saddle_pct {params.saddle} "
             "-p inputs {params.inputs} -p excluded_csv {output.excluded:q} "
+            "-p rpm {params.rpm} -p reference_saddle_pct {params.reference_saddle} "
             "-p formats {params.formats} > {log} 2>&1"
         )

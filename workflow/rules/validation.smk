@@ -21,9 +21,8 @@ FIGURE_STATUS.extend(expand("results/figstatus/{model}/validation.csv", model=MO
 
 rule measured_loads:
     input:
-        code=STUDY_CODE,
+        **step_inputs("measured"),
         sources="data/external_sources.csv",
-        data=MODEL_DATA,
     output:
         profiles="results/validation/consistent/measured_profiles.csv",
         peaks="results/validation/consistent/measured_peaks.csv",
@@ -33,26 +32,23 @@ rule measured_loads:
     conda:
         CONDA_ENV
     params:
-        # config external_mirror, else $CYCLIMB_EXTERNAL_MIRROR, else "" (download);
-        # quoted here: an empty mirror must stay one shell word
-        mirror=quoted(external_mirror()),
-        saddle=_csv(config["measured_loads"]["saddle_pct"]),
-        # Not in the data or the abstract available here: the thesis's 64 rpm.
-        kautz_cadence=config["published"]["kautz_cadence_rpm"],
-        kautz_source="not in the data or the available abstract; the thesis's 64 rpm",
+        # mirror: config external_mirror, else $CYCLIMB_EXTERNAL_MIRROR, else "" (download)
+        job=step_job(
+            {
+                **config["measured_loads"],
+                "kautz_cadence_rpm": config["published"]["kautz_cadence_rpm"],
+                "mirror": external_mirror(),
+            }
+        ),
     shell:
-        "python -m cyclimb.app.pipeline measured --mirror {params.mirror} "
-        "--saddle {params.saddle} --kautz-cadence {params.kautz_cadence} "
-        "--kautz-cadence-source {params.kautz_source:q} --profiles {output.profiles:q} "
-        "--peaks {output.peaks:q} --status {output.status:q} > {log} 2>&1"
+        step("measured")
 
 
 rule published_study:
     input:
+        **step_inputs("published"),
         published="data/published_values.csv",
         sources="data/external_sources.csv",
-        data=MODEL_DATA,
-        code=STUDY_CODE,
     output:
         model_values="results/validation/{model}/published_model_values.csv",
         cadence_map="results/validation/{model}/optimum_cadence_vs_power.csv",
@@ -65,24 +61,21 @@ rule published_study:
     conda:
         CONDA_ENV
     params:
-        settings=json.dumps(config["published"], sort_keys=True),
-        # config external_mirror, else $CYCLIMB_EXTERNAL_MIRROR, else "" (download);
-        # quoted here: an empty mirror must stay one shell word
-        mirror=quoted(external_mirror()),
-        n_angles=config["n_angles"],
+        # mirror: config external_mirror, else $CYCLIMB_EXTERNAL_MIRROR, else "" (download)
+        job=step_job(
+            {
+                "published": config["published"],
+                "mirror": external_mirror(),
+                "n_angles": config["n_angles"],
+            }
+        ),
     shell:
-        "python -m cyclimb.app.pipeline published --model {wildcards.model} "
-        "--settings {params.settings:q} --n-angles {params.n_angles} "
-        "--mirror {params.mirror} --published {input.published:q} "
-        "--model-values {output.model_values:q} --cadence-map {output.cadence_map:q} "
-        "--bands {output.bands:q} --work {output.work:q} --loads {output.loads:q} "
-        "--readings {output.readings:q} > {log} 2>&1"
+        step("published")
 
 
 rule constant_power:
     input:
-        code=STUDY_CODE,
-        data=MODEL_DATA,
+        **step_inputs("constant_power"),
     output:
         curves="results/validation/{model}/constant_power_curves.csv",
         minima="results/validation/{model}/constant_power_minima.csv",
@@ -91,39 +84,30 @@ rule constant_power:
     conda:
         CONDA_ENV
     params:
-        rpm=_csv(
-            [
-                config["constant_power"]["cadence_rpm"][k]
-                for k in ("start", "stop", "step")
-            ]
-        ),
-        saddle=_csv(config["constant_power"]["saddle_pct"]),
-        factors=_csv(config["constant_power"]["power_factors"]),
+        job=step_job(config["constant_power"]),
     shell:
-        "python -m cyclimb.app.pipeline constant-power --model {wildcards.model} "
-        "--rpm {params.rpm} --saddle {params.saddle} --power-factors {params.factors} "
-        "--curves {output.curves:q} --minima {output.minima:q} > {log} 2>&1"
+        step("constant_power")
 
 
 rule validation:
     input:
-        cp_curves="results/validation/{model}/constant_power_curves.csv",
-        cp_minima="results/validation/{model}/constant_power_minima.csv",
+        **step_inputs(notebook="validation"),
+        cp_curves=rules.constant_power.output.curves,
+        cp_minima=rules.constant_power.output.minima,
         nb="results/notebooks/src/validation.ipynb",
-        profiles="results/sweeps/{model}/profiles.csv",
-        reach="results/sweeps/reach.csv",
+        profiles=rules.sweep.output.profiles,
+        reach=rules.reach_table.output.reach,
         published="data/published_values.csv",
         protocol="data/validation_protocol.csv",
-        model_values="results/validation/{model}/published_model_values.csv",
-        cadence_map="results/validation/{model}/optimum_cadence_vs_power.csv",
-        bands="results/validation/{model}/optimum_cadence_bands.csv",
+        model_values=rules.published_study.output.model_values,
+        cadence_map=rules.published_study.output.cadence_map,
+        bands=rules.published_study.output.bands,
         measured=measured_inputs,
         references="data/reference_curves/pending.csv",
         reference_schema="data/reference_curves/schema.json",
         digitised=sorted(
             str(p) for p in Path("data/reference_curves").glob("digitised/*.csv")
         ),
-        code=[*EVIDENCE_CODE, *FIGURE_CODE],
     output:
         nb="results/notebooks/{model}/validation.ipynb",
         tables=expand("results/validation/{{model}}/{t}.csv", t=VALIDATION_TABLES),

@@ -7,7 +7,7 @@ description: >
 type: object
 additionalProperties: false
 required: [models, n_angles, figures, claims, constant_power, measured_loads, explore, sweep,
-           uncertainty, published]
+           uncertainty, published, subjects, report]
 definitions:
   rpm: {type: number, exclusiveMinimum: 0, maximum: 300}
   accel: {type: number, minimum: -10, maximum: 10}
@@ -79,9 +79,10 @@ properties:
       saddle_scan:
         type: object
         additionalProperties: false
-        required: [rpm, saddle_pct]
+        required: [rpm, accel_m_s2, saddle_pct]
         properties:
           rpm: {$ref: "#/definitions/rpm"}
+          accel_m_s2: {$ref: "#/definitions/accel"}
           saddle_pct: {type: array, minItems: 1, items: {$ref: "#/definitions/saddle"}}
       other_saddle_pct: {type: array, items: {$ref: "#/definitions/saddle"}}
   constant_power:
@@ -98,13 +99,40 @@ properties:
   measured_loads:
     type: object
     additionalProperties: false
-    required: [saddle_pct]
+    required: [saddle_pct, kautz_cadence_source]
     properties:
       saddle_pct: {type: array, minItems: 1, items: {$ref: "#/definitions/saddle"}}
+      kautz_cadence_source: {type: string, minLength: 1}
+  subjects:
+    type: object
+    additionalProperties: false
+    required: [model_averages]
+    properties:
+      model_averages:
+        type: object
+        additionalProperties: false
+        required: [rpm, accel_m_s2, saddle_pct]
+        properties:
+          rpm: {$ref: "#/definitions/rpm"}
+          accel_m_s2: {$ref: "#/definitions/accel"}
+          saddle_pct: {type: array, minItems: 1, uniqueItems: true,
+                       items: {$ref: "#/definitions/saddle"}}
+  report:
+    type: object
+    additionalProperties: false
+    required: [diagram_crank_angle_deg, diagram_saddle_pct]
+    properties:
+      diagram_crank_angle_deg:
+        description: crank angle [deg] of the report's labelled linkage diagram
+        type: number
+        minimum: 0
+        exclusiveMaximum: 360
+      # saddle height [%] of the diagram (the consistent model must reach it)
+      diagram_saddle_pct: {$ref: "#/definitions/saddle"}
   explore:
     type: object
     additionalProperties: false
-    required: [rpm, accel_m_s2, saddle_pct, frames, dpi, fps, page_crank_angle_deg]
+    required: [rpm, accel_m_s2, saddle_pct, frames, dpi, fps, page_crank_angle_deg, page_model]
     properties:
       rpm: {$ref: "#/definitions/rpm"}
       accel_m_s2: {$ref: "#/definitions/accel"}
@@ -117,10 +145,14 @@ properties:
         type: number
         minimum: 0
         exclusiveMaximum: 360
+      page_model:
+        description: the model the explorer page shows first (one of models)
+        enum: [printed, consistent]
   sweep:
     type: object
     additionalProperties: false
-    required: [profile_rpm, profile_accel_m_s2, accel_m_s2, saddle_pct, cadence_rpm, friction_coeff]
+    required: [profile_rpm, profile_accel_m_s2, accel_m_s2, saddle_pct, cadence_rpm, friction_coeff,
+               substitute_unreachable]
     properties:
       profile_rpm: {type: array, minItems: 1, items: {$ref: "#/definitions/rpm"}}
       profile_accel_m_s2: {type: array, minItems: 1, items: {$ref: "#/definitions/accel"}}
@@ -128,6 +160,9 @@ properties:
       saddle_pct: {type: array, minItems: 2, items: {$ref: "#/definitions/saddle"}}
       friction_coeff: {type: array, minItems: 2, items: {$ref: "#/definitions/mu"}}
       cadence_rpm: {$ref: "#/definitions/grid"}
+      substitute_unreachable:
+        description: compute an unreachable thesis saddle height at the nearest reachable one (E-REACH)
+        type: boolean
   external_mirror:
     description: >
       folder holding a copy of the external files (relative to the project); "" or null

@@ -1,0 +1,13 @@
+"""The pipeline's steps that are not notebooks, one module per set of studies they run.
+
+Each step is a function ``step(settings, inputs, outputs)``: ``settings`` the rule's values
+(from the configuration, with the job's wildcards), ``inputs`` and ``outputs`` the rule's
+named files (a path, or a list of paths). :mod:`cyclimb.app.pipeline` runs them by name
+(``python -m cyclimb.app.pipeline STEP JOB``). A rule's code inputs are the modules its
+step's module imports, so each module imports only the studies its steps run:
+:mod:`~cyclimb.app.steps.sweeps` (sweep tables and the model's tables),
+:mod:`~cyclimb.app.steps.validation` (constant power, measured loads, published values),
+:mod:`~cyclimb.app.steps.uncertainty` (Monte Carlo chunks, their merge, Sobol indices),
+:mod:`~cyclimb.app.steps.figures` (the both-models overlays, the figure index),
+:mod:`~cyclimb.app.steps.report` (the HTML and PDF report).
+"""
