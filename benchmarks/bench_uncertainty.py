@@ -13,8 +13,9 @@ version on ``PYTHONPATH``:
   model runs over ``--jobs`` processes where the version supports it (``jobs=``).
 
 It reports wall time, CPU time (all processes: the load-independent figure on a shared
-machine), peak resident memory (the largest process) and the before/after ratios, and checks that both versions give the same claim probabilities and Sobol indices
-(to 1e-9). Sizes missing from ``--baseline-sizes`` are timed for this checkout only (the old
+machine), peak resident memory (the largest process) and the before/after ratios, and
+checks that both versions give the same claim probabilities and Sobol indices (to 1e-9).
+Sizes missing from ``--baseline-sizes`` are timed for this checkout only (the old
 code takes 5 and 16 minutes at 10^6). Writes a CSV (``--out``) and prints JSON.
 """
 

@@ -12,7 +12,8 @@
   ``keep_state=True`` it also returns the linkage state (:class:`State`) it solved.
 - :mod:`~cyclimb.model.pose`: joint positions at given crank angles, :func:`pose`.
 - :mod:`~cyclimb.model.kernel`: the same equations fused into one compiled pass (numba),
-  ``solve(..., engine='numba')``, the default; ``engine='numpy'`` is the reference.
+  ``solve(..., engine='numba')``, the default; ``engine='numpy'`` is the reference;
+  :func:`solve_reduced` returns only the totals or their averages.
 
 May import: :mod:`cyclimb.io`. Never a study, evidence, figure, report or app module.
 """
@@ -23,12 +24,14 @@ from .solver import (
     DISTAL,
     ENGINES,
     JOINTS,
+    Reduced,
     Result,
     State,
     check_condition,
     geometry,
     reachable_saddle,
     solve,
+    solve_reduced,
     usable_saddle,
 )
 
@@ -39,6 +42,7 @@ __all__ = [
     "JOINTS",
     "POINTS",
     "Pose",
+    "Reduced",
     "Result",
     "State",
     "check_condition",
@@ -46,5 +50,6 @@ __all__ = [
     "pose",
     "reachable_saddle",
     "solve",
+    "solve_reduced",
     "usable_saddle",
 ]

@@ -36,7 +36,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from cyclimb.model import bicycle
 from cyclimb.model.params import rpm_to_rad_s
@@ -80,23 +80,53 @@ def closes(model: str, opts, q1, P) -> np.ndarray:
     return ok
 
 
-def moments(model: str, opts, q1, P, keep) -> np.ndarray:
-    """Joint moments (3 joints, 5 fields, N, n) [N m]; NaN where ``keep`` is False.
+#: What :func:`moments` returns: every field, the totals only, or the totals' thesis averages.
+REDUCTIONS = (None, "total", "mean_abs")
+_MODE = {None: 0, "total": 1, "mean_abs": 2}
+#: numpy's PW_BLOCKSIZE: above this many angles numpy sums halves recursively, which the
+#: in-kernel average does not reproduce; ``mean_abs`` then averages the totals in numpy.
+PAIRWISE_BLOCK = 128
+#: Conditions per parallel work item (each item allocates one (3, n) buffer).
+CHUNK = 64
 
-    Joints are ankle, knee, hip; fields as :data:`FIELDS`.
+
+def moments(model: str, opts, q1, P, keep, *, reduce=None, parallel=False) -> np.ndarray:
+    """Joint moments [N m]; NaN where ``keep`` is False. Joints are ankle, knee, hip.
+
+    ``reduce=None``: shape (3 joints, 5 fields, N, n), fields as :data:`FIELDS`;
+    ``reduce='total'``: the totals only, (3, N, n); ``reduce='mean_abs'``: the thesis
+    average of each total (section 4.1: sum of |M| over the n angles divided by n), (3, N),
+    bit-identical to ``np.mean(np.abs(total), axis=-1)`` (summed in numpy's pairwise order)
+    without the profiles being stored. ``parallel`` spreads the conditions over numba's
+    threads (``prange``); every condition is computed by the same code either way, so the
+    results do not depend on it.
     """
+    if reduce not in REDUCTIONS:
+        raise ValueError(f"reduce={reduce!r} is not allowed; choose None, 'total' or 'mean_abs'")
     sq, cq = np.sin(q1), np.cos(q1)
-    out = np.empty((3, len(FIELDS), P.shape[0], len(q1)))
+    N, n = P.shape[0], len(q1)
+    if reduce == "mean_abs" and n > PAIRWISE_BLOCK:
+        tot = moments(model, opts, q1, P, keep, reduce="total", parallel=parallel)
+        return np.mean(np.abs(tot), axis=-1)
+    mode = _MODE[reduce]
+    shape = {0: (3, len(FIELDS), N, n), 1: (3, 1, N, n), 2: (3, 1, N, 1)}[mode]
+    out = np.empty(shape)
     knee_sign = {"plus": 1.0, "minus": -1.0}[opts.knee_branch]
     if model == "consistent":
         travel_sign = {"+x": 1.0, "-x": -1.0}[opts.travel_direction]
         if opts.pedal_load not in ("tangential", "propulsive"):
             raise ValueError(f"pedal_load={opts.pedal_load!r} is not allowed; "
                              "choose tangential or propulsive")
-        _moments_consistent(sq, cq, P, keep, opts.foot_reference == "vertical", knee_sign,
-                            opts.pedal_load == "tangential", travel_sign, out)
+        run = _run_consistent_parallel if parallel else _run_consistent
+        run(sq, cq, P, keep, opts.foot_reference == "vertical", knee_sign,
+            opts.pedal_load == "tangential", travel_sign, mode, out)
     else:
-        _moments_printed(sq, cq, P, keep, knee_sign, opts.quadratic_constant == "eq3.40", out)
+        run = _run_printed_parallel if parallel else _run_printed
+        run(sq, cq, P, keep, knee_sign, opts.quadratic_constant == "eq3.40", mode, out)
+    if mode == 1:
+        return out[:, 0]
+    if mode == 2:
+        return out[:, 0, :, 0]
     return out
 
 
@@ -150,184 +180,292 @@ def _closes_printed(sq, cq, P, eq340, ok):
             ok[i, j] = (disc >= 0) and (abs(A + B) > MARGIN)
 
 
+
 @njit(cache=True, nogil=True, error_model="numpy")
-def _nan_row(out, i):
+def _row(P, i):
+    """Parameters of condition ``i`` as a tuple, in the order of :data:`PARAMS`."""
+    return (P[i, 0], P[i, 1], P[i, 2], P[i, 3], P[i, 4], P[i, 5], P[i, 6], P[i, 7], P[i, 8],
+            P[i, 9], P[i, 10], P[i, 11], P[i, 12], P[i, 13], P[i, 14], P[i, 15], P[i, 16],
+            P[i, 17], P[i, 18], P[i, 19], P[i, 20], P[i, 21])
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _pairwise_abs_sum(a, n):
+    """sum_i |a[i]| for i < n <= 128, in numpy's pairwise order (``pairwise_sum`` of
+    numpy/_core/src/umath/loops_utils.h.src: eight running sums)."""
+    if n < 8:
+        res = 0.0
+        for i in range(n):
+            res += abs(a[i])
+        return res
+    r0, r1, r2, r3 = abs(a[0]), abs(a[1]), abs(a[2]), abs(a[3])
+    r4, r5, r6, r7 = abs(a[4]), abs(a[5]), abs(a[6]), abs(a[7])
+    i = 8
+    end = n - n % 8
+    while i < end:
+        r0 += abs(a[i])
+        r1 += abs(a[i + 1])
+        r2 += abs(a[i + 2])
+        r3 += abs(a[i + 3])
+        r4 += abs(a[i + 4])
+        r5 += abs(a[i + 5])
+        r6 += abs(a[i + 6])
+        r7 += abs(a[i + 7])
+        i += 8
+    res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+    while i < n:
+        res += abs(a[i])
+        i += 1
+    return res
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _store(out, buf, mode, i, j, r):
+    """Write the 12 values of one point (:func:`_consistent_point`): every field (mode 0),
+    the totals (1), or the totals into the condition's buffer for the average (2)."""
+    if mode == 0:
+        out[0, 0, i, j], out[0, 1, i, j], out[0, 2, i, j] = r[0], r[1], r[2]
+        out[0, 3, i, j], out[0, 4, i, j] = r[3], 0.0
+        out[1, 0, i, j], out[1, 1, i, j], out[1, 2, i, j] = r[4], r[5], r[6]
+        out[1, 3, i, j], out[1, 4, i, j] = r[7], r[0]
+        out[2, 0, i, j], out[2, 1, i, j], out[2, 2, i, j] = r[8], r[9], r[10]
+        out[2, 3, i, j], out[2, 4, i, j] = r[11], r[4]
+    elif mode == 1:
+        out[0, 0, i, j], out[1, 0, i, j], out[2, 0, i, j] = r[0], r[4], r[8]
+    else:
+        buf[0, j], buf[1, j], buf[2, j] = r[0], r[4], r[8]
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _finish(out, buf, mode, i, n):
+    """Mode 2: the thesis average of each joint's total over the condition's n angles."""
+    if mode == 2:
+        for a in range(3):
+            out[a, 0, i, 0] = _pairwise_abs_sum(buf[a], n) / n
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _nan_condition(out, i):
     for a in range(out.shape[0]):
         for b in range(out.shape[1]):
             for j in range(out.shape[3]):
                 out[a, b, i, j] = np.nan
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
-def _moments_consistent(sq, cq, P, keep, vertical, knee_sign, tangential, travel_sign, out):
-    """Consistent model: kinematics.linkage, mass_centres, dynamics.pedal_load, joint_loads."""
-    for i in range(P.shape[0]):
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _consistent_point(s, c, p, vertical, knee_sign, tangential, travel_sign):
+    """Consistent model at one crank angle (s, c = sin q1, cos q1) and condition ``p``
+    (:func:`_row`): kinematics.linkage, mass_centres, dynamics.pedal_load, joint_loads.
+
+    Returns (ankle, torque, vertical, horizontal) of the ankle, then of the knee, then of
+    the hip [N m]; the distal parts are the ankle's (knee) and knee's (hip) totals.
+    """
+    q1_d, q1_dd, xdd, mu, l_y, M_BR = p[0], p[1], p[2], p[3], p[4], p[5]
+    l_c, l_f, l_s, l_t, l_x = p[6], p[7], p[8], p[9], p[10]
+    m_f, m_s, m_t, c_f, c_s, c_t = p[11], p[12], p[13], p[14], p[15], p[16]
+    I_fcg, I_scg, I_tcg, F_R, g = p[17], p[18], p[19], p[20], p[21]
+    k = l_c / l_f
+    gy = -1.0 * g  # g_vec = (0, -g)
+    ax_frame = travel_sign * xdd  # absolute_acceleration: + s xdd e_x
+    F_prop = M_BR * (xdd + mu * g) * 1.0  # eq. 3.15
+    # foot_angle (eqs 3.71-3.72 and their exact derivatives)
+    s2, c2f, efx, efy = _foot(s, k, vertical)
+    q2_d = k * q1_d * c / c2f
+    q2_dd = (k * (q1_dd * c - q1_d**2 * s) + q2_d**2 * s2) / c2f
+    # pedal, eq. 3.17 first terms
+    Px, Py = l_c * s, l_c * c
+    lcq = l_c * q1_d
+    Pdx, Pdy = lcq * c, lcq * -s
+    lcqq, lcq2 = l_c * q1_dd, l_c * q1_d**2
+    Pddx, Pddy = lcqq * c - lcq2 * s, lcqq * -s - lcq2 * c
+    # ankle = pedal + foot vector
+    Ax, Ay = Px + l_f * efx, Py + l_f * efy
+    w, wdd, w2 = l_f * q2_d, l_f * q2_dd, l_f * q2_d**2
+    Adx, Ady = Pdx + w * -efy, Pdy + w * efx
+    Addx = Pddx + wdd * -efy - w2 * efx
+    Addy = Pddy + wdd * efx - w2 * efy
+    # thigh and shank (eq. 3.29 re-derived, eq. 3.18)
+    X, Y = l_x - Ax, l_y - Ay
+    A_ = X**2 + Y**2 + l_t**2 - l_s**2
+    r = math.sqrt(X * X + Y * Y)
+    cd = A_ / (2.0 * l_t * r)
+    sd = math.sqrt(1.0 - cd * cd)
+    cph, sph = X / r, Y / r
+    c2 = cph * cd - knee_sign * sph * sd
+    sn2 = sph * cd + knee_sign * cph * sd
+    u, v = X - l_t * c2, Y - l_t * sn2
+    h = math.sqrt(u * u + v * v)
+    c1, s1 = u / h, v / h
+    # velocity and acceleration loops, eqs 3.49, 3.53, 3.62 (Cramer's rule)
+    det = l_s * l_t * (sn2 * c1 - c2 * s1)
+    b0, b1 = -Adx, -Ady
+    t1d = (l_t * c2 * b0 + l_t * sn2 * b1) / det
+    t2d = (-l_s * c1 * b0 - l_s * s1 * b1) / det
+    b0 = -Addx + l_s * t1d**2 * c1 + l_t * t2d**2 * c2
+    b1 = -Addy + l_s * t1d**2 * s1 + l_t * t2d**2 * sn2
+    t1dd = (l_t * c2 * b0 + l_t * sn2 * b1) / det
+    t2dd = (-l_s * c1 * b0 - l_s * s1 * b1) / det
+    Kx, Ky = Ax + l_s * c1, Ay + l_s * s1
+    ka, kc = l_s * t1dd, l_s * t1d**2
+    Kddx = Addx + ka * -s1 - kc * c1
+    Kddy = Addy + ka * c1 - kc * s1
+    # centres of mass (eqs 3.82-3.90 as vectors)
+    Gfx, Gfy = Ax + c_f * (Px - Ax), Ay + c_f * (Py - Ay)
+    Gsx, Gsy = Kx + c_s * (Ax - Kx), Ky + c_s * (Ay - Ky)
+    Gtx, Gty = l_x + c_t * (Kx - l_x), l_y + c_t * (Ky - l_y)
+    afx = Addx + c_f * (Pddx - Addx) + ax_frame
+    afy = Addy + c_f * (Pddy - Addy) + 0.0
+    asx = Kddx + c_s * (Addx - Kddx) + ax_frame
+    asy = Kddy + c_s * (Addy - Kddy) + 0.0
+    atx = (0.0 + c_t * (Kddx - 0.0)) + ax_frame
+    aty = (0.0 + c_t * (Kddy - 0.0)) + 0.0
+    # pedal load (eqs 3.1-3.2, 3.15, 3.91a-b) and Newton-Euler, distal to proximal
+    FPx = -(F_R * c) if tangential else -F_prop
+    FPy = F_R * s
+    FAx, FAy = m_f * (afx - 0.0) - FPx, m_f * (afy - gy) - FPy
+    FKx, FKy = m_s * (asx - 0.0) + FAx, m_s * (asy - gy) + FAy
+    FHx, FHy = m_t * (atx - 0.0) + FKx, m_t * (aty - gy) + FKy
+    # ankle: (A - G_f) x F_A + (P - G_f) x F_P, split vertical/horizontal
+    a_v = (Ax - Gfx) * FAy + (Px - Gfx) * FPy
+    a_h = -(Ay - Gfy) * FAx + -(Py - Gfy) * FPx
+    a_t = -(I_fcg * q2_dd)
+    ankle = a_t + a_v + a_h + 0.0
+    # knee: (K - G_s) x F_K + (A - G_s) x (-F_A)
+    k_v = (Kx - Gsx) * FKy + (Ax - Gsx) * -FAy
+    k_h = -(Ky - Gsy) * FKx + -(Ay - Gsy) * -FAx
+    k_t = -(I_scg * t1dd)
+    knee = k_t + k_v + k_h + ankle
+    # hip: (Hp - G_t) x F_H + (K - G_t) x (-F_K)
+    h_v = (l_x - Gtx) * FHy + (Kx - Gtx) * -FKy
+    h_h = -(l_y - Gty) * FHx + -(Ky - Gty) * -FKx
+    h_t = -(I_tcg * t2dd)
+    return (ankle, a_t, a_v, a_h, knee, k_t, k_v, k_h, h_t + h_v + h_h + knee, h_t, h_v, h_h)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _chunk_consistent(sq, cq, P, keep, vertical, knee_sign, tangential, travel_sign, mode,
+                      out, t):
+    """Conditions t*CHUNK .. (t+1)*CHUNK of the consistent model into ``out``."""
+    n = sq.shape[0]
+    buf = np.empty((3, n if mode == 2 else 0))
+    for i in range(t * CHUNK, min(P.shape[0], (t + 1) * CHUNK)):
         if not keep[i]:
-            _nan_row(out, i)
+            _nan_condition(out, i)
             continue
-        q1_d, q1_dd, xdd, mu, l_y, M_BR = P[i, 0], P[i, 1], P[i, 2], P[i, 3], P[i, 4], P[i, 5]
-        l_c, l_f, l_s, l_t, l_x = P[i, 6], P[i, 7], P[i, 8], P[i, 9], P[i, 10]
-        m_f, m_s, m_t, c_f, c_s, c_t = P[i, 11], P[i, 12], P[i, 13], P[i, 14], P[i, 15], P[i, 16]
-        I_fcg, I_scg, I_tcg, F_R, g = P[i, 17], P[i, 18], P[i, 19], P[i, 20], P[i, 21]
-        k = l_c / l_f
-        gy = -1.0 * g  # g_vec = (0, -g)
-        ax_frame = travel_sign * xdd  # absolute_acceleration: + s xdd e_x
-        F_prop = M_BR * (xdd + mu * g) * 1.0  # eq. 3.15
-        for j in range(sq.shape[0]):
-            s, c = sq[j], cq[j]
-            # foot_angle (eqs 3.71-3.72 and their exact derivatives)
-            s2, c2f, efx, efy = _foot(s, k, vertical)
-            q2_d = k * q1_d * c / c2f
-            q2_dd = (k * (q1_dd * c - q1_d**2 * s) + q2_d**2 * s2) / c2f
-            # pedal, eq. 3.17 first terms
-            Px, Py = l_c * s, l_c * c
-            lcq = l_c * q1_d
-            Pdx, Pdy = lcq * c, lcq * -s
-            lcqq, lcq2 = l_c * q1_dd, l_c * q1_d**2
-            Pddx, Pddy = lcqq * c - lcq2 * s, lcqq * -s - lcq2 * c
-            # ankle = pedal + foot vector
-            Ax, Ay = Px + l_f * efx, Py + l_f * efy
-            w, wdd, w2 = l_f * q2_d, l_f * q2_dd, l_f * q2_d**2
-            Adx, Ady = Pdx + w * -efy, Pdy + w * efx
-            Addx = Pddx + wdd * -efy - w2 * efx
-            Addy = Pddy + wdd * efx - w2 * efy
-            # thigh and shank (eq. 3.29 re-derived, eq. 3.18)
-            X, Y = l_x - Ax, l_y - Ay
-            A_ = X**2 + Y**2 + l_t**2 - l_s**2
-            r = math.sqrt(X * X + Y * Y)
-            cd = A_ / (2.0 * l_t * r)
-            sd = math.sqrt(1.0 - cd * cd)
-            cph, sph = X / r, Y / r
-            c2 = cph * cd - knee_sign * sph * sd
-            sn2 = sph * cd + knee_sign * cph * sd
-            u, v = X - l_t * c2, Y - l_t * sn2
-            h = math.sqrt(u * u + v * v)
-            c1, s1 = u / h, v / h
-            # velocity and acceleration loops, eqs 3.49, 3.53, 3.62 (Cramer's rule)
-            det = l_s * l_t * (sn2 * c1 - c2 * s1)
-            b0, b1 = -Adx, -Ady
-            t1d = (l_t * c2 * b0 + l_t * sn2 * b1) / det
-            t2d = (-l_s * c1 * b0 - l_s * s1 * b1) / det
-            b0 = -Addx + l_s * t1d**2 * c1 + l_t * t2d**2 * c2
-            b1 = -Addy + l_s * t1d**2 * s1 + l_t * t2d**2 * sn2
-            t1dd = (l_t * c2 * b0 + l_t * sn2 * b1) / det
-            t2dd = (-l_s * c1 * b0 - l_s * s1 * b1) / det
-            Kx, Ky = Ax + l_s * c1, Ay + l_s * s1
-            ka, kc = l_s * t1dd, l_s * t1d**2
-            Kddx = Addx + ka * -s1 - kc * c1
-            Kddy = Addy + ka * c1 - kc * s1
-            # centres of mass (eqs 3.82-3.90 as vectors)
-            Gfx, Gfy = Ax + c_f * (Px - Ax), Ay + c_f * (Py - Ay)
-            Gsx, Gsy = Kx + c_s * (Ax - Kx), Ky + c_s * (Ay - Ky)
-            Gtx, Gty = l_x + c_t * (Kx - l_x), l_y + c_t * (Ky - l_y)
-            afx = Addx + c_f * (Pddx - Addx) + ax_frame
-            afy = Addy + c_f * (Pddy - Addy) + 0.0
-            asx = Kddx + c_s * (Addx - Kddx) + ax_frame
-            asy = Kddy + c_s * (Addy - Kddy) + 0.0
-            atx = (0.0 + c_t * (Kddx - 0.0)) + ax_frame
-            aty = (0.0 + c_t * (Kddy - 0.0)) + 0.0
-            # pedal load (eqs 3.1-3.2, 3.15, 3.91a-b) and Newton-Euler, distal to proximal
-            FPx = -(F_R * c) if tangential else -F_prop
-            FPy = F_R * s
-            FAx, FAy = m_f * (afx - 0.0) - FPx, m_f * (afy - gy) - FPy
-            FKx, FKy = m_s * (asx - 0.0) + FAx, m_s * (asy - gy) + FAy
-            FHx, FHy = m_t * (atx - 0.0) + FKx, m_t * (aty - gy) + FKy
-            # ankle: (A - G_f) x F_A + (P - G_f) x F_P, split vertical/horizontal
-            vert = (Ax - Gfx) * FAy + (Px - Gfx) * FPy
-            horiz = -(Ay - Gfy) * FAx + -(Py - Gfy) * FPx
-            torque = -(I_fcg * q2_dd)
-            ankle = torque + vert + horiz + 0.0
-            out[0, 0, i, j], out[0, 1, i, j] = ankle, torque
-            out[0, 2, i, j], out[0, 3, i, j], out[0, 4, i, j] = vert, horiz, 0.0
-            # knee: (K - G_s) x F_K + (A - G_s) x (-F_A)
-            vert = (Kx - Gsx) * FKy + (Ax - Gsx) * -FAy
-            horiz = -(Ky - Gsy) * FKx + -(Ay - Gsy) * -FAx
-            torque = -(I_scg * t1dd)
-            knee = torque + vert + horiz + ankle
-            out[1, 0, i, j], out[1, 1, i, j] = knee, torque
-            out[1, 2, i, j], out[1, 3, i, j], out[1, 4, i, j] = vert, horiz, ankle
-            # hip: (Hp - G_t) x F_H + (K - G_t) x (-F_K)
-            vert = (l_x - Gtx) * FHy + (Kx - Gtx) * -FKy
-            horiz = -(l_y - Gty) * FHx + -(Ky - Gty) * -FKx
-            torque = -(I_tcg * t2dd)
-            out[2, 0, i, j], out[2, 1, i, j] = torque + vert + horiz + knee, torque
-            out[2, 2, i, j], out[2, 3, i, j], out[2, 4, i, j] = vert, horiz, knee
+        p = _row(P, i)
+        for j in range(n):
+            r = _consistent_point(sq[j], cq[j], p, vertical, knee_sign, tangential, travel_sign)
+            _store(out, buf, mode, i, j, r)
+        _finish(out, buf, mode, i, n)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _moments_printed(sq, cq, P, keep, knee_sign, eq340, out):
-    """Printed model: printed.printed_kinematics and printed.printed_loads."""
-    for i in range(P.shape[0]):
+def _run_consistent(sq, cq, P, keep, vertical, knee_sign, tangential, travel_sign, mode, out):
+    for t in range(-(-P.shape[0] // CHUNK)):
+        _chunk_consistent(sq, cq, P, keep, vertical, knee_sign, tangential, travel_sign, mode,
+                          out, t)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", parallel=True)
+def _run_consistent_parallel(sq, cq, P, keep, vertical, knee_sign, tangential, travel_sign,
+                             mode, out):
+    for t in prange(-(-P.shape[0] // CHUNK)):
+        _chunk_consistent(sq, cq, P, keep, vertical, knee_sign, tangential, travel_sign, mode,
+                          out, t)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _printed_point(s, c, p, knee_sign, eq340):
+    """Printed model at one crank angle and condition ``p``: printed.printed_kinematics and
+    printed.printed_loads; returns as :func:`_consistent_point`."""
+    q1_d, q1_dd, xdd, mu, l_y, M_BR = p[0], p[1], p[2], p[3], p[4], p[5]
+    l_c, l_f, l_s, l_t, l_x = p[6], p[7], p[8], p[9], p[10]
+    m_f, m_s, m_t = p[11], p[12], p[13]
+    I_fcg, I_scg, I_tcg, F_R, g = p[17], p[18], p[19], p[20], p[21]
+    k = l_c / l_f
+    sq2, cq2, A, B, C, disc = _printed_terms(s, c, l_y, l_c, l_f, l_s, l_t, l_x, eq340)
+    root = math.sqrt(1.0 - (k * s) ** 2)
+    q2_d = -l_c * q1_d * c / (l_f * root)  # eq. 3.74
+    v = l_f * root  # eq. 3.76
+    u_d = l_c * (q1_d**2 * s - q1_dd * c)
+    q2_dd = (v * u_d + (l_c * q1_d * c) ** 2 / root) / (l_f**2 * root**2)  # eq. 3.78
+    t = (2.0 * C + knee_sign * math.sqrt(disc)) / (2.0 * (A + B))  # eq. 3.44
+    ct2, st2 = (1.0 - t * t) / (1.0 + t * t), 2.0 * t / (1.0 + t * t)  # eq. 3.46
+    num = l_y + l_c * c - l_f * sq2 - l_t * st2  # eq. 3.19
+    den = l_f * cq2 + l_t * ct2 - l_c * s - l_x
+    hyp = math.sqrt(num * num + den * den)
+    ct1, st1 = abs(den) / hyp, num * math.copysign(1.0, den) / hyp
+    d21 = st2 * ct1 - ct2 * st1
+    t1d = (q2_d * l_f * (sq2 * ct2 - cq2 * st2) - q1_d * l_c * (ct2 * c - st2 * s)) / (
+        l_s * d21)  # eq. 3.59a
+    t2d = (q1_d * l_c * (ct1 * c - st1 * s) + q2_d * l_f * (st1 * cq2 - ct1 * sq2)) / (
+        l_t * d21)  # eq. 3.59b
+    c21 = ct2 * ct1 + st2 * st1
+    t1dd = (  # eq. 3.69a
+        q1_d**2 * l_c * (st2 * c + ct2 * s) + q2_d**2 * l_f * (ct2 * cq2 + st2 * sq2)
+        + t1d**2 * l_s * c21 - t2d**2 * l_t
+        - q1_dd * l_c * (ct2 * c + st2 * s) + q2_dd * l_f * (sq2 * ct2 - cq2 * st2)
+    ) / (l_s * d21)
+    t2dd = (  # eq. 3.69b
+        -q1_d**2 * l_c * (st1 * c + ct1 * s) - q2_d**2 * l_f * (cq2 * ct1 + sq2 * st1)
+        - t1d**2 * l_s + t2d**2 * l_t * c21
+        + q1_dd * l_c * (ct1 * c + st1 * s) + q2_dd * l_f * (st1 * cq2 - ct1 * sq2)
+    ) / (l_t * d21)
+    crank_x = l_c * (-q1_d**2 * s + q1_dd * c)
+    crank_y = l_c * (q1_d**2 * c + q1_dd * s)
+    foot_x = q2_d**2 * cq2 + q2_dd * sq2
+    foot_y = -q2_d**2 * sq2 + q2_dd * cq2
+    shank_x = t1d**2 * ct1 + t1dd * st1
+    shank_y = -t1d**2 * st1 + t1dd * ct1
+    thigh_x = t2d**2 * ct2 + t2dd * st2
+    thigh_y = -t2d**2 * st2 + t2dd * ct2
+    X_f = crank_x - 0.5 * l_f * foot_x  # eq. 3.84a
+    Y_f = -crank_y + 0.5 * l_f * foot_y  # eq. 3.84b
+    X_s = crank_x - l_f * foot_x - 0.5 * l_s * shank_x  # eq. 3.87a
+    Y_s = -crank_y + l_f * foot_y + 0.5 * l_s * shank_y  # eq. 3.87b
+    X_t = crank_x - l_f * foot_x - l_s * shank_x - 0.5 * l_t * thigh_x  # eq. 3.90a
+    Y_t = +crank_y + l_f * foot_y + l_s * shank_y + 0.5 * l_t * thigh_y  # eq. 3.90b
+    F_ay = F_R * s - m_f * (g + Y_f)  # eq. 3.94
+    F_ax = M_BR * (xdd + mu * g) + m_f * (X_f - xdd)  # eq. 3.96
+    F_ky = F_ay - m_s * (Y_s + g)  # eq. 3.97
+    F_kx = F_ax + m_s * (X_s - xdd)  # eq. 3.98
+    a_t = -I_fcg * q2_dd  # eq. 3.104
+    a_v = 0.5 * l_f * (2 * F_R * s - m_f * (g + Y_f)) * sq2
+    a_h = -0.5 * l_f * (2 * F_R * c + m_f * (X_f - xdd)) * cq2
+    ankle = a_t + a_v + a_h
+    k_t = -I_scg * t1dd  # eq. 3.108
+    k_v = 0.5 * l_s * (2 * F_ay - m_s * (Y_s + g)) * st1
+    k_h = -0.5 * l_s * (2 * F_ax + m_s * (X_s - xdd)) * ct1
+    knee = k_t + k_v + k_h + ankle
+    h_t = -I_tcg * t2dd  # eq. 3.112
+    h_v = 0.5 * l_t * (2 * F_ky - m_t * (Y_t + g)) * st2
+    h_h = -0.5 * l_t * (2 * F_kx + m_t * (X_t - xdd)) * ct2
+    return (ankle, a_t, a_v, a_h, knee, k_t, k_v, k_h, h_t + h_v + h_h + knee, h_t, h_v, h_h)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _chunk_printed(sq, cq, P, keep, knee_sign, eq340, mode, out, t):
+    """Conditions t*CHUNK .. (t+1)*CHUNK of the printed model into ``out``."""
+    n = sq.shape[0]
+    buf = np.empty((3, n if mode == 2 else 0))
+    for i in range(t * CHUNK, min(P.shape[0], (t + 1) * CHUNK)):
         if not keep[i]:
-            _nan_row(out, i)
+            _nan_condition(out, i)
             continue
-        q1_d, q1_dd, xdd, mu, l_y, M_BR = P[i, 0], P[i, 1], P[i, 2], P[i, 3], P[i, 4], P[i, 5]
-        l_c, l_f, l_s, l_t, l_x = P[i, 6], P[i, 7], P[i, 8], P[i, 9], P[i, 10]
-        m_f, m_s, m_t = P[i, 11], P[i, 12], P[i, 13]
-        I_fcg, I_scg, I_tcg, F_R, g = P[i, 17], P[i, 18], P[i, 19], P[i, 20], P[i, 21]
-        k = l_c / l_f
-        for j in range(sq.shape[0]):
-            s, c = sq[j], cq[j]
-            sq2, cq2, A, B, C, disc = _printed_terms(s, c, l_y, l_c, l_f, l_s, l_t, l_x, eq340)
-            root = math.sqrt(1.0 - (k * s) ** 2)
-            q2_d = -l_c * q1_d * c / (l_f * root)  # eq. 3.74
-            v = l_f * root  # eq. 3.76
-            u_d = l_c * (q1_d**2 * s - q1_dd * c)
-            q2_dd = (v * u_d + (l_c * q1_d * c) ** 2 / root) / (l_f**2 * root**2)  # eq. 3.78
-            t = (2.0 * C + knee_sign * math.sqrt(disc)) / (2.0 * (A + B))  # eq. 3.44
-            ct2, st2 = (1.0 - t * t) / (1.0 + t * t), 2.0 * t / (1.0 + t * t)  # eq. 3.46
-            num = l_y + l_c * c - l_f * sq2 - l_t * st2  # eq. 3.19
-            den = l_f * cq2 + l_t * ct2 - l_c * s - l_x
-            hyp = math.sqrt(num * num + den * den)
-            ct1, st1 = abs(den) / hyp, num * math.copysign(1.0, den) / hyp
-            d21 = st2 * ct1 - ct2 * st1
-            t1d = (q2_d * l_f * (sq2 * ct2 - cq2 * st2) - q1_d * l_c * (ct2 * c - st2 * s)) / (
-                l_s * d21)  # eq. 3.59a
-            t2d = (q1_d * l_c * (ct1 * c - st1 * s) + q2_d * l_f * (st1 * cq2 - ct1 * sq2)) / (
-                l_t * d21)  # eq. 3.59b
-            c21 = ct2 * ct1 + st2 * st1
-            t1dd = (  # eq. 3.69a
-                q1_d**2 * l_c * (st2 * c + ct2 * s) + q2_d**2 * l_f * (ct2 * cq2 + st2 * sq2)
-                + t1d**2 * l_s * c21 - t2d**2 * l_t
-                - q1_dd * l_c * (ct2 * c + st2 * s) + q2_dd * l_f * (sq2 * ct2 - cq2 * st2)
-            ) / (l_s * d21)
-            t2dd = (  # eq. 3.69b
-                -q1_d**2 * l_c * (st1 * c + ct1 * s) - q2_d**2 * l_f * (cq2 * ct1 + sq2 * st1)
-                - t1d**2 * l_s + t2d**2 * l_t * c21
-                + q1_dd * l_c * (ct1 * c + st1 * s) + q2_dd * l_f * (st1 * cq2 - ct1 * sq2)
-            ) / (l_t * d21)
-            crank_x = l_c * (-q1_d**2 * s + q1_dd * c)
-            crank_y = l_c * (q1_d**2 * c + q1_dd * s)
-            foot_x = q2_d**2 * cq2 + q2_dd * sq2
-            foot_y = -q2_d**2 * sq2 + q2_dd * cq2
-            shank_x = t1d**2 * ct1 + t1dd * st1
-            shank_y = -t1d**2 * st1 + t1dd * ct1
-            thigh_x = t2d**2 * ct2 + t2dd * st2
-            thigh_y = -t2d**2 * st2 + t2dd * ct2
-            X_f = crank_x - 0.5 * l_f * foot_x  # eq. 3.84a
-            Y_f = -crank_y + 0.5 * l_f * foot_y  # eq. 3.84b
-            X_s = crank_x - l_f * foot_x - 0.5 * l_s * shank_x  # eq. 3.87a
-            Y_s = -crank_y + l_f * foot_y + 0.5 * l_s * shank_y  # eq. 3.87b
-            X_t = crank_x - l_f * foot_x - l_s * shank_x - 0.5 * l_t * thigh_x  # eq. 3.90a
-            Y_t = +crank_y + l_f * foot_y + l_s * shank_y + 0.5 * l_t * thigh_y  # eq. 3.90b
-            F_ay = F_R * s - m_f * (g + Y_f)  # eq. 3.94
-            F_ax = M_BR * (xdd + mu * g) + m_f * (X_f - xdd)  # eq. 3.96
-            F_ky = F_ay - m_s * (Y_s + g)  # eq. 3.97
-            F_kx = F_ax + m_s * (X_s - xdd)  # eq. 3.98
-            a_t = -I_fcg * q2_dd  # eq. 3.104
-            a_v = 0.5 * l_f * (2 * F_R * s - m_f * (g + Y_f)) * sq2
-            a_h = -0.5 * l_f * (2 * F_R * c + m_f * (X_f - xdd)) * cq2
-            ankle = a_t + a_v + a_h
-            out[0, 0, i, j], out[0, 1, i, j] = ankle, a_t
-            out[0, 2, i, j], out[0, 3, i, j], out[0, 4, i, j] = a_v, a_h, 0.0
-            k_t = -I_scg * t1dd  # eq. 3.108
-            k_v = 0.5 * l_s * (2 * F_ay - m_s * (Y_s + g)) * st1
-            k_h = -0.5 * l_s * (2 * F_ax + m_s * (X_s - xdd)) * ct1
-            knee = k_t + k_v + k_h + ankle
-            out[1, 0, i, j], out[1, 1, i, j] = knee, k_t
-            out[1, 2, i, j], out[1, 3, i, j], out[1, 4, i, j] = k_v, k_h, ankle
-            h_t = -I_tcg * t2dd  # eq. 3.112
-            h_v = 0.5 * l_t * (2 * F_ky - m_t * (Y_t + g)) * st2
-            h_h = -0.5 * l_t * (2 * F_kx + m_t * (X_t - xdd)) * ct2
-            out[2, 0, i, j], out[2, 1, i, j] = h_t + h_v + h_h + knee, h_t
-            out[2, 2, i, j], out[2, 3, i, j], out[2, 4, i, j] = h_v, h_h, knee
+        p = _row(P, i)
+        for j in range(n):
+            r = _printed_point(sq[j], cq[j], p, knee_sign, eq340)
+            _store(out, buf, mode, i, j, r)
+        _finish(out, buf, mode, i, n)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _run_printed(sq, cq, P, keep, knee_sign, eq340, mode, out):
+    for t in range(-(-P.shape[0] // CHUNK)):
+        _chunk_printed(sq, cq, P, keep, knee_sign, eq340, mode, out, t)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", parallel=True)
+def _run_printed_parallel(sq, cq, P, keep, knee_sign, eq340, mode, out):
+    for t in prange(-(-P.shape[0] // CHUNK)):
+        _chunk_printed(sq, cq, P, keep, knee_sign, eq340, mode, out, t)

@@ -237,7 +237,7 @@ def solve(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, model="consistent",
           options: Options | None = None, rider: Rider | None = None, bike: Bike | None = None,
           segments: anthropometry.Segments | None = None, pedal: PedalLoad | None = None,
           n_angles: int = 72, on_unreachable: str = "raise", engine: str = "numba",
-          keep_state: bool = False) -> Result:
+          keep_state: bool = False, parallel: bool | None = None) -> Result:
     """Joint moments over one revolution for every combination of the conditions.
 
     Parameters
@@ -278,7 +278,133 @@ def solve(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, model="consistent",
         positions, velocities, centres of mass, pedal force, joint loads) as
         ``Result.state``. Uses the numpy engine over all conditions at once: memory grows
         with conditions x angles (about 1 kB per point), so keep it for small grids.
+    parallel : bool, optional
+        Kernel only: spread the conditions over numba's threads (both cores). Default: for
+        at least :data:`PARALLEL_POINTS` crank-angle points. Callers that already run in
+        parallel processes pass False. The results do not depend on it.
     """
+    prep = _prepare(rpm, accel, saddle_pct, mu, model=model, options=options, rider=rider,
+                    bike=bike, segments=segments, pedal=pedal, n_angles=n_angles,
+                    on_unreachable=on_unreachable, engine=engine, keep_state=keep_state)
+    S, N, keep = prep.S, prep.N, prep.reachable.ravel()
+    if prep.engine == "numba":
+        from cyclimb.model import kernel
+
+        with np.errstate(invalid="ignore", divide="ignore"):
+            out = kernel.moments(model, prep.opts, prep.q1, prep.P, keep,
+                                 parallel=_parallel(parallel, N * n_angles))
+        out = {j: {f.name: out[a, b] for b, f in enumerate(fields(JointMoment))}
+               for a, j in enumerate(JOINTS)}
+    elif keep_state:
+        out, state = _moments_with_state(model, prep.opts, prep.q1, prep.per, N, keep, pedal, S)
+    else:
+        out = _moments_blocks(model, prep.opts, prep.q1, prep.per, N, keep, pedal)
+    moments = {j: JointMoment(**{k: v.reshape(S + (n_angles,)) for k, v in out[j].items()})
+               for j in JOINTS}
+    return Result(model=model, options=prep.opts, q1=prep.q1, rpm=np.broadcast_to(prep.rpm, S),
+                  accel=np.broadcast_to(prep.accel, S),
+                  saddle_pct=np.broadcast_to(prep.saddle_pct, S),
+                  mu=np.broadcast_to(prep.mu, S), l_y=np.broadcast_to(prep.l_y, S),
+                  reachable=prep.reachable, state=state if keep_state else None, **moments)
+
+
+#: Crank-angle points from which :func:`solve` and :func:`solve_reduced` use both cores by
+#: default (below it the threads' start-up costs more than they save).
+PARALLEL_POINTS = 1 << 16
+
+#: What :func:`solve_reduced` returns (see :func:`cyclimb.model.kernel.moments`).
+REDUCTIONS = ("total", "mean_abs")
+
+
+@dataclass(frozen=True)
+class Reduced:
+    """Joint moments of :func:`solve_reduced`: the totals, or their thesis averages.
+
+    Attributes
+    ----------
+    model : str
+    options : Options
+        Resolved options.
+    reduce : {'total', 'mean_abs'}
+    values : ndarray
+        Ankle, knee and hip stacked: ``reduce='total'``: the total moments [N m], shape
+        (3,) + S + (n,) (as ``Result.ankle.total`` etc.); ``reduce='mean_abs'``: their
+        thesis averages [N m], shape (3,) + S (as ``Result.mean_abs``). NaN where the
+        condition is unreachable.
+    reachable : ndarray of bool, shape S
+    """
+
+    model: str
+    options: Options
+    reduce: str
+    values: np.ndarray
+    reachable: np.ndarray
+
+
+def solve_reduced(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, reduce="mean_abs",
+                  model="consistent", options: Options | None = None,
+                  rider: Rider | None = None, bike: Bike | None = None,
+                  segments: anthropometry.Segments | None = None, n_angles: int = 72,
+                  on_unreachable: str = "raise", engine: str = "numba",
+                  parallel: bool | None = None) -> Reduced:
+    """:func:`solve` for callers that need only the total moments or their averages.
+
+    Same conditions, checks and errors as :func:`solve` (the parameters are its own);
+    ``reduce='total'`` returns the three totals, ``reduce='mean_abs'`` their thesis
+    averages (section 4.1) without storing the profiles. The numba engine writes only what
+    is asked for; the numpy engine (the reference) computes every field and reduces them.
+    Both give what :func:`solve` gives bit for bit under the same engine
+    (``tests/model/test_kernel.py``).
+    """
+    if reduce not in REDUCTIONS:
+        raise ValueError(f"reduce={reduce!r} is not allowed; choose {' or '.join(REDUCTIONS)}")
+    prep = _prepare(rpm, accel, saddle_pct, mu, model=model, options=options, rider=rider,
+                    bike=bike, segments=segments, pedal=None, n_angles=n_angles,
+                    on_unreachable=on_unreachable, engine=engine, keep_state=False)
+    S, N, keep = prep.S, prep.N, prep.reachable.ravel()
+    if prep.engine == "numba":
+        from cyclimb.model import kernel
+
+        with np.errstate(invalid="ignore", divide="ignore"):
+            out = kernel.moments(model, prep.opts, prep.q1, prep.P, keep, reduce=reduce,
+                                 parallel=_parallel(parallel, N * n_angles))
+    else:
+        blocks = _moments_blocks(model, prep.opts, prep.q1, prep.per, N, keep)
+        out = np.stack([blocks[j]["total"] for j in JOINTS])
+        if reduce == "mean_abs":
+            out = np.mean(np.abs(out), axis=-1)
+    tail = (n_angles,) if reduce == "total" else ()
+    return Reduced(model=model, options=prep.opts, reduce=reduce,
+                   values=out.reshape((3,) + S + tail), reachable=prep.reachable)
+
+
+def _parallel(parallel, points):
+    return points >= PARALLEL_POINTS if parallel is None else bool(parallel)
+
+
+@dataclass(frozen=True)
+class _Prepared:
+    """Checked, broadcast inputs of one :func:`solve` call and their reachability."""
+
+    opts: Options
+    engine: str
+    q1: np.ndarray
+    rpm: np.ndarray
+    accel: np.ndarray
+    saddle_pct: np.ndarray
+    mu: np.ndarray
+    l_y: np.ndarray
+    S: tuple
+    N: int
+    per: dict
+    P: np.ndarray | None
+    reachable: np.ndarray
+
+
+def _prepare(rpm, accel, saddle_pct, mu, *, model, options, rider, bike, segments, pedal,
+             n_angles, on_unreachable, engine, keep_state) -> _Prepared:
+    """Check the inputs, broadcast them, and find which conditions close (raising for an
+    unreachable one if ``on_unreachable='raise'``), before any dynamics."""
     for name, value in (("rpm", rpm), ("accel", accel), ("saddle_pct", saddle_pct), ("mu", mu)):
         check_condition(name, value)
     check_n_angles(n_angles)
@@ -308,6 +434,7 @@ def solve(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, model="consistent",
     N = int(np.prod(S, dtype=int))
     if pedal is not None or keep_state:
         engine = "numpy"  # a load with its own foot angle, or the state, needs the modules
+    P = None
     if engine == "numba":
         from cyclimb.model import kernel  # compiles (or loads the cache) on first use
 
@@ -322,22 +449,9 @@ def solve(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, model="consistent",
     if on_unreachable == "raise" and not reachable.all():
         raise _unreachable_error(model, opts, q1, ok_angle, reachable, saddle_pct, l_y, rider,
                                  bike)
-    keep = reachable.ravel()
-    if engine == "numba":
-        with np.errstate(invalid="ignore", divide="ignore"):
-            out = kernel.moments(model, opts, q1, P, keep)  # (joint, field, N, n), NaN if ~keep
-        out = {j: {f.name: out[a, b] for b, f in enumerate(fields(JointMoment))}
-               for a, j in enumerate(JOINTS)}
-    elif keep_state:
-        out, state = _moments_with_state(model, opts, q1, per, N, keep, pedal, S)
-    else:
-        out = _moments_blocks(model, opts, q1, per, N, keep, pedal)
-    moments = {j: JointMoment(**{k: v.reshape(S + (n_angles,)) for k, v in out[j].items()})
-               for j in JOINTS}
-    return Result(model=model, options=opts, q1=q1, rpm=np.broadcast_to(rpm, S),
-                  accel=np.broadcast_to(accel, S), saddle_pct=np.broadcast_to(saddle_pct, S),
-                  mu=np.broadcast_to(mu, S), l_y=np.broadcast_to(l_y, S), reachable=reachable,
-                  state=state if keep_state else None, **moments)
+    return _Prepared(opts=opts, engine=engine, q1=q1, rpm=rpm, accel=accel,
+                     saddle_pct=saddle_pct, mu=mu, l_y=l_y, S=S, N=N, per=per, P=P,
+                     reachable=reachable)
 
 
 #: Crank-angle points per computation block: large enough to amortise Python overhead,

@@ -24,12 +24,13 @@ three linkage solves per saddle height give every cadence and acceleration exact
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import lru_cache
 from itertools import product
 
 import numpy as np
 
 from cyclimb import io
-from cyclimb.model import JOINTS, anthropometry, solve
+from cyclimb.model import anthropometry, solve_reduced
 from cyclimb.model.params import Options, Rider, rpm_to_rad_s, thesis_bike
 from cyclimb.studies import affine
 
@@ -212,6 +213,14 @@ def admissible(specs, model, *, heights=ADMISSIBLE_HEIGHTS_PCT) -> Admissible:
     return Admissible(specs=cut, table=table, top_pct=top_cut)
 
 
+@lru_cache(maxsize=8)
+def _admissible_once(specs: tuple, model: str) -> Admissible:
+    """:func:`admissible` of ``specs`` and ``model``, computed once per process (a worker
+    that runs several chunks of one model needs it for each; :func:`run` reads only its
+    ``specs`` and ``top_pct``)."""
+    return admissible(specs, model)
+
+
 def _reach_of(model, by, names, combo):
     """Reach intervals [%] of one combination for the Table 4.1 rider."""
     from cyclimb.model.solver import reachable_saddle
@@ -333,14 +342,16 @@ def moments(specs, x, *, model, rpm, accel, saddle_pct, n_angles=72):
 
 
 def _solve_subset(model, opts, x, sel, rpm, accel, pct, n_angles):
-    """Moments of the samples ``sel`` under one option combination, by :func:`solve`."""
+    """Total moments of the samples ``sel`` under one option combination, by
+    :func:`cyclimb.model.solve_reduced` (bit-identical to :func:`cyclimb.model.solve`'s)."""
     col = lambda v: np.broadcast_to(np.asarray(v, float), sel.shape)[sel][:, None]  # noqa: E731
     bike = replace(thesis_bike(), l_x=col(x["l_x"]), F_R=col(x["F_R"]))
     rider = Rider(H=col(x["H"]), M_R=col(x["M_R"]))
-    res = solve(rpm, accel, pct, col(x["mu"]), model=model, options=opts, rider=rider,
-                bike=bike, segments=_segments(x, sel, opts), n_angles=n_angles,
-                on_unreachable="mask")
-    return np.stack([getattr(res, j).total for j in JOINTS]), res.reachable
+    # Only the totals, on one thread: the samples are already spread over processes.
+    res = solve_reduced(rpm, accel, pct, col(x["mu"]), reduce="total", model=model,
+                        options=opts, rider=rider, bike=bike, segments=_segments(x, sel, opts),
+                        n_angles=n_angles, on_unreachable="mask", parallel=False)
+    return res.values, res.reachable
 
 
 def _averages(M0, dM, coef):
@@ -534,7 +545,7 @@ def run(specs, cond: Conditions, claim_cfg: dict, *, model, seed, start, stop, b
     """
     from tqdm.auto import tqdm
 
-    adm = admissible(specs, model)
+    adm = _admissible_once(tuple(specs), model)
     specs = adm.specs
     parts = []
     for b0 in tqdm(range(start, stop, batch), disable=not progress, unit="batch",

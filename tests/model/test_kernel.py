@@ -23,7 +23,7 @@ from cyclimb.model.params import (
     thesis_rider,
     with_values,
 )
-from cyclimb.model.solver import JOINTS, geometry, reachable_saddle, solve
+from cyclimb.model.solver import JOINTS, geometry, reachable_saddle, solve, solve_reduced
 
 # 1e-12 relative: the kernel's identities differ from arcsin/atan2-then-sin by a few ulp
 # (~1e-16), amplified by 1/sin(theta2 - theta1)^2 near the singular Jacobian of eq. 3.53;
@@ -144,3 +144,68 @@ def test_unreachable_heights_raise_the_same_error_under_both_engines():
 def test_unknown_engine_names_the_choices():
     with pytest.raises(ValueError, match=r"engine='fortran' is not allowed; choose numba or numpy"):
         solve(engine="fortran")
+
+
+# The reduced path (solve_reduced) and the threaded kernel (parallel=True): the kernel
+# evaluates every point by the same code whatever it stores and however the conditions are
+# spread over threads, so they must give what solve gives under the same engine bit for bit.
+
+
+def _totals_and_averages(res):
+    return (np.stack([getattr(res, j).total for j in JOINTS]),
+            np.stack([res.mean_abs(j) for j in JOINTS]))
+
+
+@pytest.mark.parametrize("model,opts", CASES[::7] + CASES[-3:],
+                         ids=lambda c: str(c) if isinstance(c, str) else "opts")
+def test_reduced_kernel_and_threads_give_solve_s_totals_and_averages_bit_for_bit(model, opts):
+    for n in (4, 7, 72, 129):  # 129 > 128: the average falls back to numpy's own sum
+        kw = dict(CONDITIONS, model=model, options=opts, on_unreachable="mask", n_angles=n)
+        ref = solve(**kw, parallel=False)
+        tot, avg = _totals_and_averages(ref)
+        assert np.isfinite(avg).any()
+        for parallel in (False, True):
+            t = solve_reduced(**kw, reduce="total", parallel=parallel)
+            m = solve_reduced(**kw, reduce="mean_abs", parallel=parallel)
+            assert t.values.shape == tot.shape and m.values.shape == avg.shape
+            np.testing.assert_array_equal(t.values, tot)
+            np.testing.assert_array_equal(m.values, avg)
+            np.testing.assert_array_equal(t.reachable, ref.reachable)
+            full = solve(**kw, parallel=parallel)
+            for j in JOINTS:
+                for f in fields(JointMoment):
+                    np.testing.assert_array_equal(getattr(getattr(full, j), f.name),
+                                                  getattr(getattr(ref, j), f.name))
+
+
+@pytest.mark.parametrize("model", ["consistent", "printed"])
+def test_reduced_numpy_reference_agrees_with_the_reduced_kernel(model):
+    kw = dict(CONDITIONS, model=model, on_unreachable="mask")
+    for reduce in ("total", "mean_abs"):
+        a = solve_reduced(**kw, reduce=reduce, engine="numpy")
+        b = solve_reduced(**kw, reduce=reduce, engine="numba")
+        ref = solve(**kw, engine="numpy")
+        ref_tot, ref_avg = _totals_and_averages(ref)
+        np.testing.assert_array_equal(a.values, ref_tot if reduce == "total" else ref_avg)
+        np.testing.assert_array_equal(np.isnan(a.values), np.isnan(b.values))
+        ok = ref.reachable
+        scale = np.max(np.abs(ref_tot[:, ok]), axis=-1)  # per joint and condition [N m]
+        err = np.abs(a.values[:, ok] - b.values[:, ok])
+        if reduce == "total":
+            err = np.max(err, axis=-1)
+        assert ok.any() and np.max(err / scale) <= RTOL
+
+
+def test_reduced_kernel_over_array_riders_keeps_the_condition_shape():
+    rider = Rider(H=np.array([1.6, 1.78, 1.95])[:, None], M_R=np.array([60.0, 75.0, 95.0])[:, None])
+    kw = dict(rpm=[10.0, 90.0], saddle_pct=74.0, rider=rider)
+    res = solve(**kw)
+    m = solve_reduced(**kw, reduce="mean_abs", parallel=True)
+    assert m.values.shape == (3, 3, 2)
+    np.testing.assert_array_equal(m.values, _totals_and_averages(res)[1])
+
+
+def test_unknown_reduction_names_the_choices():
+    with pytest.raises(ValueError,
+                       match=r"reduce='median' is not allowed; choose total or mean_abs"):
+        solve_reduced(reduce="median")
