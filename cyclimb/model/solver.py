@@ -308,9 +308,11 @@ def solve(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, model="consistent",
                   reachable=prep.reachable, state=state if keep_state else None, **moments)
 
 
-#: Crank-angle points from which :func:`solve` and :func:`solve_reduced` use both cores by
-#: default (below it the threads' start-up costs more than they save).
-PARALLEL_POINTS = 1 << 16
+#: Crank-angle points from which :func:`solve` and :func:`solve_reduced` use numba's
+#: threads by default: about 15,000 conditions of 72 angles, so a study's grid (the
+#: pipeline's largest is about 5,000 conditions, run beside other jobs) stays on one thread
+#: and needs no compiled threaded kernel, while a large one-off call uses both cores.
+PARALLEL_POINTS = 1 << 20
 
 #: What :func:`solve_reduced` returns (see :func:`cyclimb.model.kernel.moments`).
 REDUCTIONS = ("total", "mean_abs")
