@@ -3,6 +3,9 @@
 - `cyclimb.figures.registry`: ``data/figures.csv``, one row per figure part of
   thesis chapter 4 (plus ``fig3_01``), loaded and validated; `figures_for` a
   notebook, and `write_index` for ``figures/index.csv``.
+- `cyclimb.figures.validation_figures`: the validation notebook's whole figures (fig8_01,
+  Figs 4.66-4.71 and its two plots), each returned as a Figure; the other notebooks'
+  multi-panel figures are in `cyclimb.figures.uncertainty` and `cyclimb.figures.subjects`.
 - `cyclimb.figures.style`: `save_figure` (byte-stable ``<id>.png``, and ``.pdf`` if asked),
   `crank_angle_axis`, and the placeholders `not_reachable_panel` and
   `pending_panel` that make a figure say on its face why it carries no curve.

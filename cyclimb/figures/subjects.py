@@ -3,13 +3,18 @@
 One panel per joint; each subject's ratings at the three saddle heights are
 connected; athletic subjects (F, J) are drawn dashed with square markers.
 The rating scale is undefined in the thesis (ordinal), so the y axis shows the
-printed integers only.
+printed integers only. :func:`subject_responses_figure` lays out the three panels of
+fig3_01 and returns the figure.
 """
 
 from __future__ import annotations
 
+import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from matplotlib.figure import Figure
+
+from .style import FULL_WIDTH_IN
 
 JOINTS = ("ankle", "knee", "hip")
 
@@ -57,3 +62,12 @@ def plot_subject_responses(axes, responses: pd.DataFrame, *, jitter: float = 0.0
                     bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, fontsize="small",
                     title=f"{len(subjects)} subjects,\nmeasured data", title_fontsize="small")
     return axes
+
+
+def subject_responses_figure(responses: pd.DataFrame) -> Figure:
+    """fig3_01: each subject's rating at the three saddle heights, one panel per joint
+    (:func:`plot_subject_responses`), sharing the rating axis."""
+    fig, axes = plt.subplots(1, 3, figsize=(FULL_WIDTH_IN, 2.6), sharey=True,
+                             layout="constrained")
+    plot_subject_responses(axes, responses)
+    return fig

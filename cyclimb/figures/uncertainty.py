@@ -2,14 +2,22 @@
 
 Their ids and captions are registered in ``data/figures.csv`` (notebook ``uncertainty``);
 the notebook saves them with :func:`cyclimb.figures.save_figure` like every other figure.
+The ``plot_*`` functions draw on one axes; :func:`claim_probability_figure`,
+:func:`distributions_figure`, :func:`sobol_figure` and :func:`saddle_optima_figure` lay
+out the whole figures and return them. :func:`load_tables` reads the tables they draw.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from pathlib import Path
+
+import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from matplotlib.figure import Figure
 
-from .style import legend_outside, model_name
+from .style import COLUMN_WIDTH_IN, FULL_WIDTH_IN, legend_outside, model_name
 
 #: Uncertain inputs (``data/uncertainty_inputs.csv`` names) in words, with units.
 INPUT_LABEL = {
@@ -38,7 +46,6 @@ OUTPUT_LABEL = {
 def words(name: str, table: dict | None = None) -> str:
     """``name`` from ``table``, else with its underscores read as spaces."""
     return (table or {}).get(name, name.replace("_", " "))
-
 
 
 def plot_claim_probabilities(ax, claims: pd.DataFrame):
@@ -128,3 +135,99 @@ def plot_saddle_optima(ax, arr, *, saddle_pct, label=""):
     legend_outside(ax, title=model_name(label) if label else None, fontsize=6,
                    title_fontsize=6)
     return ax
+
+
+def load_tables(uq_dir, models: Sequence[str]) -> dict:
+    """The uncertainty study's tables for ``models``, as the pipeline wrote them.
+
+    ``uq_dir`` (``results/uncertainty``) holds ``<model>/claims.csv``,
+    ``distributions.csv``, ``sobol.csv`` and ``samples.npy`` (rules uq_merge, uq_sobol)
+    and ``excluded.csv``, ``nominal.csv`` (rule uq_reference). Returns the three tables
+    of all models concatenated (``claims``, ``distributions``, ``sobol``), ``samples``
+    (model to structured array), and ``excluded`` and ``nominal`` (rows of ``models``).
+    """
+    d = Path(uq_dir)
+    tables = {name: pd.concat([pd.read_csv(d / m / f"{name}.csv") for m in models])
+              for name in ("claims", "distributions", "sobol")}
+    tables["samples"] = {m: np.load(d / m / "samples.npy") for m in models}
+    for name in ("excluded", "nominal"):
+        t = pd.read_csv(d / f"{name}.csv")
+        tables[name] = t[t["model"].isin(models)].reset_index(drop=True)
+    return tables
+
+
+#: Outputs on which the claims hinge: the signed gaps at the claimed crossing speed and the
+#: claim indicators.
+HINGE_OUTPUTS = ("knee_minus_ankle_at_claim_Nm_ref", "hip_minus_ankle_at_claim_Nm_ref",
+                 "knee_crosses_near_claim_ref", "hip_crosses_near_claim_ref")
+
+
+def hinge_table(sobol: pd.DataFrame) -> pd.DataFrame:
+    """Per model and hinge output (`HINGE_OUTPUTS`), the input of largest total-order index.
+
+    Columns ``constant, mean, min, max, input, ST``; an output that never varies
+    (``constant``) has all indices 0, and its ``mean`` is the share of runs where the claim
+    holds.
+    """
+    hinge = [o for o in HINGE_OUTPUTS if o in set(sobol["output"])]
+    top = sobol[sobol["output"].isin(hinge)].sort_values("ST", ascending=False, kind="stable")
+    return top.groupby(["model", "output"]).first()[["constant", "mean", "min", "max", "input",
+                                                     "ST"]]
+
+
+def claim_probability_figure(claims: pd.DataFrame) -> Figure:
+    """Figure 7.1: probability that each claim holds, per model (`plot_claim_probabilities`)."""
+    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.8))
+    plot_claim_probabilities(ax, claims)
+    return fig
+
+
+def distributions_figure(samples: dict, nominal: pd.DataFrame) -> Figure:
+    """Figure 7.2: knee and hip averages at the reference condition over the inputs.
+
+    One histogram per model of ``samples`` (model to structured array, fields
+    ``knee_mean_abs_Nm_ref`` and ``hip_mean_abs_Nm_ref``) in each of two panels; dashed:
+    the Table 4.1 rider under the model's defaults (``nominal``, one row per model with
+    ``knee_mean_abs_Nm`` and ``hip_mean_abs_Nm`` [N m]).
+    """
+    fig, axes = plt.subplots(1, 2, figsize=(FULL_WIDTH_IN, 2.4), sharey=True,
+                             layout="constrained")
+    ref = nominal.set_index("model")
+    for ax, joint in zip(axes, ("knee", "hip"), strict=True):
+        for m, arr in samples.items():
+            plot_distribution(ax, arr[f"{joint}_mean_abs_Nm_ref"],
+                              reference=float(ref.loc[m, f"{joint}_mean_abs_Nm"]),
+                              label=model_name(m))
+        ax.set_xlabel(f"Average |{joint} moment| [N m]")
+    axes[0].set_ylabel("Density")
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside right upper", fontsize=6,
+               title="dashed: Table 4.1 rider", title_fontsize=6)
+    return fig
+
+
+#: The outputs of Figure 7.3, one panel column each.
+SOBOL_OUTPUTS = ("knee_mean_abs_Nm_ref", "hip_mean_abs_Nm_ref", "knee_minus_ankle_Nm_ref")
+
+
+def sobol_figure(sobol: pd.DataFrame, models: Sequence[str]) -> Figure:
+    """Figure 7.3: total- and first-order Sobol indices (`plot_sobol`), one row of panels
+    per model and one column per output of `SOBOL_OUTPUTS`."""
+    fig, axes = plt.subplots(len(models), len(SOBOL_OUTPUTS), squeeze=False, sharey=True,
+                             figsize=(FULL_WIDTH_IN, 3.0 * len(models)), layout="constrained")
+    for i, m in enumerate(models):
+        for j, output in enumerate(SOBOL_OUTPUTS):
+            ax = plot_sobol(axes[i, j], sobol[sobol["model"] == m], output=output)
+            ax.set_title(f"{model_name(m)}: {ax.get_title()}", fontsize=7)
+    fig.legend(*axes[0, 0].get_legend_handles_labels(), loc="outside lower center", ncol=2,
+               fontsize=6)
+    return fig
+
+
+def saddle_optima_figure(samples: dict, saddle_pct) -> Figure:
+    """Figure 7.4: saddle height of the least and greatest knee average, one panel per
+    model of ``samples`` (`plot_saddle_optima`; ``saddle_pct``: the heights [%])."""
+    fig, axes = plt.subplots(1, len(samples), squeeze=False, layout="constrained",
+                             figsize=(FULL_WIDTH_IN, 2.2))
+    for ax, (m, arr) in zip(axes[0], samples.items(), strict=True):
+        plot_saddle_optima(ax, arr, saddle_pct=saddle_pct, label=m)
+    return fig

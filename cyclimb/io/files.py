@@ -260,11 +260,13 @@ def atomic_path(path: str | os.PathLike, *, parents: bool = False):
         tmp.unlink(missing_ok=True)
 
 
-def write_csv(df: pd.DataFrame, path: str | os.PathLike, *, float_format: str = "%.10g",
-              parents: bool = True) -> None:
+def write_csv(df: pd.DataFrame, path: str | os.PathLike, *,
+              float_format: str | None = "%.10g", parents: bool = True) -> None:
     """Write ``df`` deterministically (fixed float format, ``\\n`` line ends), atomically.
 
-    ``parents``: create a missing parent folder (pipeline tables); see :func:`atomic_path`.
+    ``float_format``: ``None`` writes each float at full precision (the shortest text that
+    reads back the same number). ``parents``: create a missing parent folder (pipeline
+    tables); see :func:`atomic_path`.
     """
     with atomic_path(path, parents=parents) as tmp:
         df.to_csv(tmp, index=False, float_format=float_format, lineterminator="\n")
