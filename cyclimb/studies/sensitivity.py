@@ -107,7 +107,10 @@ def analyze(prob, Y, *, num_resamples=200, conf_level=0.95, seed=0) -> pd.DataFr
     elif np.ptp(Y) == 0:
         zero = np.zeros(prob["num_vars"])
         si = {"S1": zero, "S1_conf": zero, "ST": zero, "ST_conf": zero}
-    else:
+    elif seed:
+        si = saltelli_indices(prob, Y, num_resamples=num_resamples, conf_level=conf_level,
+                              seed=seed)
+    else:  # SALib then draws the resamples from numpy's global generator
         si = sobol_analyze.analyze(prob, Y, calc_second_order=False, num_resamples=num_resamples,
                                    conf_level=conf_level, seed=seed)
     return pd.DataFrame({"input": prob["names"], "S1": si["S1"], "S1_conf": si["S1_conf"],
@@ -116,6 +119,58 @@ def analyze(prob, Y, *, num_resamples=200, conf_level=0.95, seed=0) -> pd.DataFr
                          "mean": float(np.mean(Y)) if not n_nan else np.nan,
                          "min": float(np.min(Y)) if not n_nan else np.nan,
                          "max": float(np.max(Y)) if not n_nan else np.nan})
+
+
+def saltelli_indices(prob, Y, *, num_resamples, conf_level, seed) -> dict:
+    """``SALib.analyze.sobol.analyze(prob, Y, calc_second_order=False, ...)`` with a seed,
+    bit for bit: S1, S1_conf, ST, ST_conf.
+
+    The same estimators (Saltelli et al. 2010; SALib's ``first_order`` and ``total_order``)
+    on the same bootstrap draws (``default_rng(seed).integers(N, size=(N, resamples))``),
+    evaluated by the same numpy operations in the same order; only what does not depend on
+    the input ``j`` (the resampled A and B, their variance and range) is computed once
+    instead of once per input and estimator, and each AB column is gathered from a
+    contiguous copy. ``tests/studies/test_uncertainty.py`` compares it with SALib.
+    """
+    from warnings import warn
+
+    from SALib.analyze import sobol as sobol_analyze
+    from scipy.stats import norm
+
+    if not seed:
+        raise ValueError("saltelli_indices needs a non-zero seed (SALib uses numpy's global "
+                         "generator without one)")
+    D = prob["num_vars"]
+    if Y.size % (D + 2):
+        raise ValueError(f"{Y.size} model runs are not N (d + 2) for d = {D}")
+    N = Y.size // (D + 2)
+    eps = np.finfo(float).eps
+    Y = (Y - Y.mean()) / Y.std()
+    A, B, AB, _ = sobol_analyze.separate_output_values(Y, D, N, False)
+    r = np.random.default_rng(seed).integers(N, size=(N, num_resamples))
+    Z = norm.ppf(0.5 + conf_level / 2)
+    A_r, B_r = A[r], B[r]
+    y_r = np.r_[A_r, B_r]
+    range_r = np.ptp(y_r)
+    var_r = np.var(y_r, axis=0)
+    del y_r
+    AB_cols = np.ascontiguousarray(AB.T)
+    S = {k: np.zeros(D) for k in ("S1", "S1_conf", "ST", "ST_conf")}
+    for j in range(D):
+        S["S1"][j] = sobol_analyze.first_order(A, AB[:, j], B)
+        S["ST"][j] = sobol_analyze.total_order(A, AB[:, j], B)
+        if range_r <= eps:  # SALib's estimators return zeros for constant resamples
+            warn(sobol_analyze.CONST_RESULT_MSG, stacklevel=2)
+            s1 = st = np.zeros(var_r.shape, dtype=np.float64)
+        else:
+            AB_r = AB_cols[j][r]
+            s1 = np.divide(np.mean(B_r * (AB_r - A_r), axis=0), var_r,
+                           out=np.zeros_like(var_r, dtype=np.float64), where=var_r > eps)
+            st = np.divide(0.5 * np.mean((A_r - AB_r) ** 2, axis=0), var_r,
+                           out=np.zeros_like(var_r, dtype=np.float64), where=var_r > eps)
+        S["S1_conf"][j] = Z * s1.std(ddof=1) if range_r != 0.0 else 0.0
+        S["ST_conf"][j] = Z * st.std(ddof=1) if range_r != 0.0 else 0.0
+    return S
 
 
 def _outputs(specs, x, cond, model, outputs, batch):

@@ -428,19 +428,23 @@ def outcomes(specs, x, cond: Conditions, *, model, cadence=True) -> dict:
     a1 = 1.0  # any non-zero step identifies the (exactly) linear acceleration term
     r1, r2, a0 = cond.claim_rpm, cond.rpm[-1], cond.cadence_accel
     s_cad = np.broadcast_to(np.asarray(x["cadence_saddle_pct"], float), (n,))
-    rpm = np.array([r1, r2, r1, r1, r2, r1] + [r1] * len(cond.saddle_pct))
-    accel = np.array([a0, a0, a0 + a1] * 2 + [cond.saddle_accel] * len(cond.saddle_pct))
-    pct = np.concatenate([np.repeat(s_cad[:, None], 3, axis=1),
+    # Columns: the three cadence solves at the claims' height (only with ``cadence``), the
+    # three at the reference height, then one per saddle height.
+    k = 3 if cadence else 0
+    rpm = np.array([r1, r2, r1][:k] + [r1, r2, r1] + [r1] * len(cond.saddle_pct))
+    accel = np.array([a0, a0, a0 + a1][:k] + [a0, a0, a0 + a1]
+                     + [cond.saddle_accel] * len(cond.saddle_pct))
+    pct = np.concatenate([np.repeat(s_cad[:, None], k, axis=1),
                           np.full((n, 3), cond.sobol_saddle_pct),
                           np.broadcast_to(cond.saddle_pct, (n, len(cond.saddle_pct)))], axis=1)
     M, ok = moments(specs, x, model=model, rpm=np.broadcast_to(rpm, pct.shape),
                     accel=np.broadcast_to(accel, pct.shape), saddle_pct=pct, n_angles=cond.n_angles)
-    out = {"reachable_cad": ok[:, 0], "reachable_ref": ok[:, 3]}
+    out = {"reachable_ref": ok[:, k]}
     if cadence:
-        out |= _cadence_family(M[:, :, 0:3], cond, a1, "cad")
-    out |= _cadence_family(M[:, :, 3:6], cond, a1, "ref", at_claims=True)
-    avg = np.mean(np.abs(M[:, :, 6:]), axis=-1)  # (3, n, S)
-    ok_s = ok[:, 6:]
+        out = {"reachable_cad": ok[:, 0]} | out | _cadence_family(M[:, :, 0:3], cond, a1, "cad")
+    out |= _cadence_family(M[:, :, k:k + 3], cond, a1, "ref", at_claims=True)
+    avg = np.mean(np.abs(M[:, :, k + 3:]), axis=-1)  # (3, n, S)
+    ok_s = ok[:, k + 3:]
     order = np.argsort(cond.saddle_pct)
     sp = np.asarray(cond.saddle_pct, float)[order]
     knee, hip = avg[1][:, order], avg[2][:, order]

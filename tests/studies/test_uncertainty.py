@@ -169,6 +169,26 @@ def test_ishigami_sobol_indices_within_ci():
     np.testing.assert_allclose(S1, [0.3139, 0.4424, 0.0], atol=1e-4)  # Saltelli et al. (2010)
 
 
+@pytest.mark.parametrize("d", [3, 7])
+def test_sobol_indices_are_salib_s_bit_for_bit(d):
+    """saltelli_indices hoists the input-independent bootstrap work out of SALib's loop; the
+    indices and their confidence half-widths must stay SALib's own, for a smooth output and
+    for a 0/1 claim indicator."""
+    from SALib.analyze import sobol as sobol_analyze
+    from SALib.sample import sobol as sobol_sample
+
+    prob = {"num_vars": d, "names": [f"x{i}" for i in range(d)], "bounds": [[-np.pi, np.pi]] * d}
+    X = sobol_sample.sample(prob, 512, calc_second_order=False, seed=3)
+    smooth = sa.ishigami(X[:, :3]) + 0.1 * X[:, -1]
+    for Y in (smooth, (smooth > 3.0).astype(float)):
+        ref = sobol_analyze.analyze(prob, Y, calc_second_order=False, num_resamples=50,
+                                    conf_level=0.9, seed=11)
+        got = sa.saltelli_indices(prob, Y, num_resamples=50, conf_level=0.9, seed=11)
+        for k in ("S1", "S1_conf", "ST", "ST_conf"):
+            np.testing.assert_array_equal(got[k], ref[k])
+        assert np.any(got["ST_conf"] > 0)
+
+
 def test_sobol_on_model_finds_inert_input(specs):
     """mu enters only through pedal_load='propulsive'; with it fixed tangential, ST(mu) ~ 0."""
     res = sa.sobol(specs, small_conditions(), model="consistent", n_base=64, seed=2,
