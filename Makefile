@@ -35,7 +35,6 @@ KERNEL := cyclimb
 # failed bootstrap, installs with pip.
 INSTALLER ?= uv
 UV_VERSION := 0.13.8
-BENCHMARKS := $(sort $(wildcard benchmarks/*.py))
 
 # Rules' shell commands (papermill, jupytext, ...) must find the venv's tools without
 # the user activating it; the Jupyter kernel "cyclimb" lives inside the venv.
@@ -125,15 +124,8 @@ lint: $(STAMP) $(TEST_STAMP) ## ruff, import-linter, snakemake --lint and snakef
 	$(BIN)/snakefmt --check Snakefile workflow/ || status=1; \
 	exit $$status
 
-bench: $(STAMP) ## run benchmarks/*.py one after another (on demand, not part of test)
-ifeq ($(BENCHMARKS),)
-	@echo "no benchmarks/*.py yet"
-else
-	for script in $(BENCHMARKS); do \
-	  echo "== $$script"; \
-	  $(BIN)/python "$$script"; \
-	done
-endif
+bench: $(STAMP) ## every benchmark, before/after against issue 26's start (benchmarks/run_all.py)
+	$(BIN)/python benchmarks/run_all.py
 
 # Re-resolve the lock from requirements.in in a throwaway venv, so nothing installed by
 # hand in .venv leaks into it; then regenerate environment.yml from the new lock.

@@ -1,8 +1,10 @@
 """Benchmark of the joint-moment kernel: the numpy reference against the fused numba kernel.
 
 Run on demand (``make bench`` or ``python benchmarks/bench_model.py``), never in the tests.
-For each engine (``solve(..., engine='numpy')``, the code before issue 14, and
-``engine='numba'``) and model it times 10^3 and 10^5 conditions x 72 crank angles in one
+For each case (:data:`ENGINES`: ``solve(..., engine='numpy')``, the code before issue 14;
+``solve``'s default kernel, on numba's threads from 2^20 points; the kernel on one thread;
+``solve_reduced(..., reduce='mean_abs')``, the averages without the profiles) and model it
+times 10^3 and 10^5 conditions x 72 crank angles in one
 call and 10^6 conditions in chunks (``--chunk``, bounded memory), each case in a fresh
 process so that its peak resident memory is its own. Conditions are drawn (seeded) from the
 thesis ranges: 5-130 rpm, 0-5 m/s^2, 72-80 % saddle (reachable under both models),
@@ -31,23 +33,39 @@ def conditions(n, rng):
             rng.uniform(0, 0.05, n))
 
 
+#: Cases: ``numpy`` the reference, ``numba`` ``solve``'s default (numba's threads from 2^20
+#: points in the code that has them), ``numba-1t`` one thread, ``mean_abs`` the kernel's
+#: averages without profiles (``solve_reduced``; only in code that has it).
+ENGINES = ("numpy", "numba", "numba-1t", "mean_abs")
+
+
 def case(engine, model, n, chunk, repeat):
     """One case in this process: first-call time and best time per crank-angle point."""
     t0 = time.perf_counter()
     from cyclimb.model import solve
 
     import_s = time.perf_counter() - t0
+    if engine == "mean_abs":
+        from cyclimb.model import solve_reduced
+
+        def call(*c, **kw):
+            return solve_reduced(*c, reduce="mean_abs", **kw)
+    else:
+        kw1 = {"parallel": False} if engine == "numba-1t" else {}
+
+        def call(*c, **kw):
+            return solve(*c, engine="numpy" if engine == "numpy" else "numba", **kw, **kw1)
     t0 = time.perf_counter()
-    solve(64.0, 0.0, 75.0, model=model, engine=engine)
+    call(64.0, 0.0, 75.0, model=model)
     first = time.perf_counter() - t0
     best = np.inf
     for _ in range(repeat):
         rng = np.random.default_rng(0)
         t0 = time.perf_counter()
         for start in range(0, n, chunk):
-            res = solve(*conditions(min(chunk, n - start), rng), model=model, engine=engine,
-                        on_unreachable="mask")
-            if n > chunk:
+            res = call(*conditions(min(chunk, n - start), rng), model=model,
+                       on_unreachable="mask")
+            if n > chunk and engine != "mean_abs":
                 np.nansum(res.mean_abs("knee"))  # keep only a reduction
             del res
         best = min(best, time.perf_counter() - t0)
@@ -64,6 +82,7 @@ def main(argv=None):
     p.add_argument("--chunk", type=int, default=20_000,
                    help="conditions per call above 10^5 (10^6 runs in chunks)")
     p.add_argument("--repeat", type=int, default=3)
+    p.add_argument("--engines", nargs="+", default=list(ENGINES), choices=ENGINES)
     p.add_argument("--case", nargs=3, metavar=("ENGINE", "MODEL", "N"), help=argparse.SUPPRESS)
     a = p.parse_args(argv)
     np.seterr(all="ignore")
@@ -75,7 +94,7 @@ def main(argv=None):
     rows = []
     for model in a.models:
         for n in a.sizes:
-            for engine in ("numpy", "numba"):
+            for engine in a.engines:
                 out = subprocess.run([sys.executable, __file__, "--case", engine, model, str(n),
                                       "--chunk", str(a.chunk), "--repeat", str(a.repeat)],
                                      capture_output=True, text=True, check=True,
@@ -85,14 +104,14 @@ def main(argv=None):
     ratios = []
     for model in a.models:
         for n in a.sizes:
-            r = {e: next(x for x in rows if x["engine"] == e and x["model"] == model
-                         and x["conditions"] == n) for e in ("numpy", "numba")}
-            ratios.append({"model": model, "conditions": n,
-                           "numpy_ns_per_point": r["numpy"]["ns_per_point"],
-                           "numba_ns_per_point": r["numba"]["ns_per_point"],
-                           "speedup": r["numpy"]["seconds"] / r["numba"]["seconds"],
-                           "numpy_peak_rss_MB": r["numpy"]["peak_rss_MB"],
-                           "numba_peak_rss_MB": r["numba"]["peak_rss_MB"]})
+            r = {x["engine"]: x for x in rows if x["model"] == model and x["conditions"] == n}
+            row = {"model": model, "conditions": n}
+            for e, x in r.items():
+                row[f"{e}_ns_per_point"] = x["ns_per_point"]
+                row[f"{e}_peak_rss_MB"] = x["peak_rss_MB"]
+                if "numpy" in r and e != "numpy":
+                    row[f"{e}_speedup_vs_numpy"] = r["numpy"]["seconds"] / x["seconds"]
+            ratios.append(row)
     json.dump({"load_average": os.getloadavg(), "cases": rows, "ratios": ratios}, sys.stdout,
               indent=1)
     print()
