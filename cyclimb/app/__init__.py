@@ -3,7 +3,9 @@
 :mod:`~cyclimb.app.cli` (``cyclimb moments|reach|fit|digitise``),
 :mod:`~cyclimb.app.pipeline` (``python -m cyclimb.app.pipeline <step>``, the steps the
 Snakemake rules run), :mod:`~cyclimb.app.explore` (the interactive explorer, the one
-reader-facing place that runs the model live) and
+reader-facing place that runs the model live: :mod:`~cyclimb.app.explore_view` what it
+shows, :mod:`~cyclimb.app.explore_widgets` its controls,
+:mod:`~cyclimb.app.explore_animation` the one-revolution GIF) and
 :mod:`~cyclimb.app.notebook_engine` (papermill's IPC kernel engine).
 
 May import every layer below it. Nothing imports it.

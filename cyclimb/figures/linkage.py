@@ -53,6 +53,15 @@ def plot_stick_figure(ax, points, *, limb_length_m, message=None, crank_radius_m
     return _limits(ax, limb_length_m)
 
 
+def moment_limits(m):
+    """y limits [N m] of one joint's moment axes: its total and parts, 5 % padding."""
+    fields = ("total", "torque", "vertical", "horizontal", "distal")
+    lo = np.nanmin([np.nanmin(getattr(m, f)) for f in fields])
+    hi = np.nanmax([np.nanmax(getattr(m, f)) for f in fields])
+    pad = 0.05 * (hi - lo) if hi > lo else 1.0
+    return lo - pad, hi + pad
+
+
 def plot_moments(ax, result, joint, *, components=True, upto=None, marker_deg=None):
     """Moment of ``joint`` [N m] over crank angle, with its components (Figures 4.xb).
 
@@ -73,12 +82,7 @@ def plot_moments(ax, result, joint, *, components=True, upto=None, marker_deg=No
             if field == "distal" and joint == "ankle":
                 continue
             ax.plot(x[:n], closed(getattr(m, field))[:n], lw=0.9, ls=ls, label=label)
-    lo = np.nanmin([np.nanmin(getattr(m, f)) for f in ("total", "torque", "vertical",
-                                                       "horizontal", "distal")])
-    hi = np.nanmax([np.nanmax(getattr(m, f)) for f in ("total", "torque", "vertical",
-                                                       "horizontal", "distal")])
-    pad = 0.05 * (hi - lo) if hi > lo else 1.0
-    ax.set_ylim(lo - pad, hi + pad)
+    ax.set_ylim(*moment_limits(m))
     if marker_deg is not None:
         ax.axvline(marker_deg, color="0.5", lw=0.8)
     ax.axhline(0.0, color="0.85", lw=0.6, zorder=0)
@@ -97,24 +101,25 @@ def explorer_figure():
     return fig, axes
 
 
-def draw_explorer(axes, view, artists=None):
-    """Draw the explorer's four axes from an :class:`~cyclimb.app.explore.View`.
+def explorer_titles(state):
+    """The stick figure's and the moment curves' titles for an explorer state."""
+    return (f"{state.model}, crank {state.crank_angle_deg:g} deg",
+            f"{state.rpm:g} rpm, {state.accel:g} m/s^2, saddle {state.saddle_pct:g} %, "
+            f"H {state.height:g} m, M {state.mass:g} kg")
 
-    Returns the drawn line artists. Passing them back (``artists=``) updates their data
-    in place instead of clearing the axes, which is several times faster (no new ticks);
-    a full redraw happens whenever the previous or the new view has no curves.
+
+def draw_explorer(axes, view):
+    """Draw the explorer's four axes from an :class:`~cyclimb.app.explore_view.View`,
+    clearing them first.
+
+    Returns the line artists of each axes (for :func:`refresh_explorer`), or None when
+    the view has no curves or no stick figure (a message is drawn instead).
     """
     s = view.state
-    title0 = f"{s.model}, crank {s.crank_angle_deg:g} deg"
-    title1 = (f"{s.rpm:g} rpm, {s.accel:g} m/s^2, saddle {s.saddle_pct:g} %, "
-              f"H {s.height:g} m, M {s.mass:g} kg")
-    if artists is not None and view.reachable and view.points is not None:
-        _refresh(axes, view, artists)
-        axes[0].set_title(title0, fontsize="small")
-        axes[1].set_title(title1, fontsize="small")
-        return artists
+    title0, title1 = explorer_titles(s)
     for ax in axes:
         ax.clear()
+        ax.set_aspect("auto")  # clear() keeps the stick figure's equal aspect
     plot_stick_figure(axes[0], view.points, limb_length_m=view.limb_length_m or 1.0,
                       message=view.stick_message, crank_radius_m=0.17)
     axes[0].set_title(title0, fontsize="small")
@@ -139,6 +144,36 @@ def draw_explorer(axes, view, artists=None):
     return [list(ax.lines) for ax in axes] if ok else None
 
 
+def refreshable(view) -> bool:
+    """Whether :func:`refresh_explorer` can show ``view`` (it has curves and a stick figure)."""
+    return view.reachable and view.points is not None
+
+
+def refresh_explorer(axes, view, lines):
+    """Show ``view`` by moving the lines that :func:`draw_explorer` returned (``lines``)
+    and setting limits and titles; no artist is made or removed.
+
+    The figure is the one :func:`draw_explorer` would draw for ``view``; ``view`` must be
+    :func:`refreshable`.
+    """
+    move_stick_figure(lines[0], view.points)
+    _limits(axes[0], view.limb_length_m)
+    res = view.result
+    for ax, joint_lines, joint in zip(axes[1:], lines[1:], JOINTS, strict=True):
+        m = getattr(res, joint)
+        fields = ["total"] + [f for f, _, _ in COMPONENTS if not (f == "distal" and
+                                                                   joint == "ankle")]
+        for line, f in zip(joint_lines, fields, strict=False):
+            y = np.ravel(getattr(m, f))
+            line.set_ydata(np.append(y, y[0]))
+        joint_lines[len(fields)].set_xdata([view.state.crank_angle_deg] * 2)
+        ax.set_ylim(*moment_limits(m))
+    title0, title1 = explorer_titles(view.state)
+    axes[0].set_title(title0, fontsize="small")
+    axes[1].set_title(title1, fontsize="small")
+    return lines
+
+
 def move_stick_figure(lines, points):
     """Move a stick figure drawn by `plot_stick_figure` (with the crank circle; ``lines`` are
     its axes' lines in drawing order) to ``points`` (O, P, A, K, Hp; (5, 2) [m]), in place."""
@@ -146,21 +181,3 @@ def move_stick_figure(lines, points):
         lines[k + 1].set_data(points[[i, j], 0], points[[i, j], 1])
     lines[5].set_data(points[1:4, 0], points[1:4, 1])
     lines[7].set_data([points[4, 0]], [points[4, 1]])
-
-
-def _refresh(axes, view, artists):
-    move_stick_figure(artists[0], view.points)
-    _limits(axes[0], view.limb_length_m)
-    res = view.result
-    for ax, lines, joint in zip(axes[1:], artists[1:], JOINTS, strict=True):
-        m = getattr(res, joint)
-        fields = ["total"] + [f for f, _, _ in COMPONENTS if not (f == "distal" and
-                                                                   joint == "ankle")]
-        values = [np.append(np.ravel(getattr(m, f)), np.ravel(getattr(m, f))[0])
-                  for f in fields]
-        for line, y in zip(lines, values, strict=False):
-            line.set_ydata(y)
-        lines[len(fields)].set_xdata([view.state.crank_angle_deg] * 2)
-        lo, hi = np.nanmin(values), np.nanmax(values)
-        pad = 0.05 * (hi - lo) if hi > lo else 1.0
-        ax.set_ylim(lo - pad, hi + pad)

@@ -58,7 +58,77 @@ def test_explorer_redraws_without_browser():
     t = ex.time_changes("rpm", [20, 40, 60])
     # each change redraws (its time is measured, not asserted: speed lives in benchmarks/)
     assert t.shape == (3,) and np.all(np.isfinite(t) & (t > 0))
-    assert ex.state.rpm == 60.0
+    assert ex.state.rpm == 60.0 and ex.image[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def _artists(ex):
+    return [list(ax.get_children()) for ax in ex.axes]
+
+
+def _ydata(ex):
+    return [np.array(line.get_ydata(), dtype=float) for ax in ex.axes for line in ax.lines]
+
+
+#: One change per control, and the layer of the screen image it redraws from: a crank-angle
+#: change moves only lines and titles, a new y limit redraws the moment axes' y axes, a new
+#: limb length (rider height) the stick figure's axes too.
+CHANGES = [({"rpm": 120.0}, "moments"), ({"accel": 4.0}, "moments"),
+           ({"saddle_pct": 80.0}, "moments"), ({"mass": 110.0}, "moments"),
+           ({"crank_angle_deg": 200.0}, "moving"), ({"height": 1.95}, "stick"),
+           ({"model": "printed"}, "moments"), ({"knee_branch": "minus"}, "moments")]
+
+
+@pytest.mark.parametrize("change,layer", CHANGES, ids=[next(iter(c)) for c, _ in CHANGES])
+def test_each_control_change_moves_the_artists_without_clearing(change, layer):
+    ex = explore.Explorer(explore.State())
+    ex.set()
+    children, ydata = _artists(ex), _ydata(ex)
+    xlim0 = ex.axes[0].get_xlim()
+    ex.set(**change)
+    assert ex.view.reachable and ex.view.points is not None
+    # the same artist objects in the same order: nothing cleared, made or removed
+    assert all(len(a) == len(b) and all(x is y for x, y in zip(a, b, strict=True))
+               for a, b in zip(children, _artists(ex), strict=True))
+    moved = [not np.array_equal(a, b, equal_nan=True)
+             for a, b in zip(ydata, _ydata(ex), strict=True)]
+    stick = len(ex.axes[0].lines)
+    if "crank_angle_deg" in change:
+        # the stick figure and the crank-angle markers move, the curves stay
+        assert any(moved[:stick]) and not any(moved[stick:])
+        marks = [ax.lines[-2].get_xdata() for ax in ex.axes[1:]]
+        assert all(np.all(np.asarray(m) == 200.0) for m in marks)
+    else:
+        assert sum(moved[stick:]) >= 3  # the moment curves take the new values
+    if "height" in change:
+        assert ex.axes[0].get_xlim() != xlim0  # limits follow the limb length
+    assert ex.figure.redrawn == layer
+
+
+def test_moved_artists_draw_the_figure_a_fresh_explorer_draws(tmp_path):
+    """Saved after a run of control changes, the figure has the bytes of an explorer opened
+    at the final state; on screen (the layered redraw) it differs in a few pixels at most."""
+    import io
+
+    from PIL import Image
+
+    ex = explore.Explorer(explore.State())
+    ex.set()
+    for change, layer in CHANGES:
+        if "model" not in change:  # the printed model's linkage does not close at 200 deg
+            ex.set(**change)
+            assert ex.figure.redrawn == layer  # moved in place, not drawn anew
+    fresh = explore.Explorer(ex.state)
+    saved = []
+    for e in (ex, fresh):
+        buf = io.BytesIO()
+        e.fig.savefig(buf, format="png", dpi=100, metadata={"Software": None})
+        saved.append(buf.getvalue())
+    assert saved[0] == saved[1]
+    fresh.set()
+    a, b = (np.asarray(Image.open(io.BytesIO(e.image)), dtype=int) for e in (ex, fresh))
+    assert a.shape == b.shape
+    # where the moment axes' zero line crosses a crank-angle grid line (which is drawn first)
+    assert np.count_nonzero(np.any(a != b, axis=-1)) < 100
 
 
 def test_animation_bytes_deterministic(tmp_path):
