@@ -1,6 +1,6 @@
 """The Jupyter explorer's redraw per control change, before and after (Agg backend).
 
-``python benchmarks/bench_explorer.py [--before 5803c77] [--repeat 9]``
+``python benchmarks/bench_explorer.py [--baseline 5803c77] [--repeat 9]``
 
 For each control (the six sliders, the model, one option) the explorer is moved back and
 forth between two values ``--repeat`` times; each change is timed from the control value
@@ -8,11 +8,14 @@ to the PNG image the widget shows (``Explorer.set``: the view recomputed for tha
 condition, the artists moved, the image drawn and encoded). Printed: the median wall time
 and the median CPU time of the process per change [ms], and before/after ratios.
 
-"Before" is the code of commit ``--before`` (``cyclimb/`` taken with ``git archive`` into a
+"Before" is the code of commit ``--baseline`` (``cyclimb/`` taken with ``git archive`` into a
 temporary folder and run in a subprocess), whose widget recomputed the view, moved the
 artists and then showed the figure with IPython's ``display``; the inline backend drew the
 whole figure for that with ``print_figure(fig, "png", bbox_inches="tight")``, which is timed
 here in its place. On a shared machine the CPU time is the steadier of the two figures.
+
+The table goes to stderr; stdout gets one JSON object (``rows``: each control's before and
+after CPU time, as ``benchmarks/run_all.py`` reads it, and ``wall``, ``cpu`` in full).
 """
 
 from __future__ import annotations
@@ -101,7 +104,7 @@ def measure_commit(rev: str, repeat: int) -> dict:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("--before", default="5803c77", help="commit to compare with")
+    p.add_argument("--baseline", "--before", default="5803c77", help="commit to compare with")
     p.add_argument("--repeat", type=int, default=9, help="changes timed per control")
     p.add_argument("--measure", action="store_true", help=argparse.SUPPRESS)
     p.add_argument("--legacy", action="store_true", help=argparse.SUPPRESS)
@@ -109,21 +112,27 @@ def main(argv=None) -> int:
     if args.measure:
         print(json.dumps(measure(args.repeat, args.legacy)))
         return 0
-    load = os.getloadavg()[0]
-    before = measure_commit(args.before, args.repeat)
+    load = os.getloadavg()
+    before = measure_commit(args.baseline, args.repeat)
     after = measure(args.repeat, legacy=False)
-    print(f"explorer redraw per control change, median of {args.repeat} [ms]; "
-          f"load average {load:.1f} at the start, {os.getloadavg()[0]:.1f} at the end")
-    print(f"| control | before {args.before} wall / CPU | after wall / CPU | ratio (CPU) "
-          "| layers redrawn |")
-    print("| --- | --- | --- | --- | --- |")
+    doc = {"baseline": args.baseline, "repeat": args.repeat, "load_average_start": load,
+           "load_average_end": os.getloadavg(), "before": before, "after": after,
+           "rows": {f"{name} CPU": {"before": before[name]["cpu_ms"],
+                                    "after": after[name]["cpu_ms"], "unit": "ms"}
+                    for name in CONTROLS}}
+    err = sys.stderr
+    print(f"explorer redraw per control change, median of {args.repeat} [ms]; load average "
+          f"{load[0]:.1f} at the start, {doc['load_average_end'][0]:.1f} at the end", file=err)
+    print(f"| control | before {args.baseline} wall / CPU | after wall / CPU | ratio (CPU) "
+          "| layers redrawn |", file=err)
+    print("| --- | --- | --- | --- | --- |", file=err)
     for name in CONTROLS:
         b, a = before[name], after[name]
         print(f"| {name} | {b['wall_ms']:.0f} / {b['cpu_ms']:.0f} | {a['wall_ms']:.0f} / "
-              f"{a['cpu_ms']:.0f} | {b['cpu_ms'] / a['cpu_ms']:.1f} x | {a['redrawn']} |")
-    worst = max(after.values(), key=lambda r: r["cpu_ms"])
-    print(f"slowest control after: {worst['cpu_ms']:.0f} ms CPU, "
-          f"{worst['wall_ms']:.0f} ms wall")
+              f"{a['cpu_ms']:.0f} | {b['cpu_ms'] / a['cpu_ms']:.1f} x | {a['redrawn']} |",
+              file=err)
+    json.dump(doc, sys.stdout, indent=1)
+    print()
     return 0
 
 

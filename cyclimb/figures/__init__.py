@@ -6,6 +6,9 @@
 - `cyclimb.figures.validation_figures`: the validation notebook's whole figures (fig8_01,
   Figs 4.66-4.71 and its two plots), each returned as a Figure; the other notebooks'
   multi-panel figures are in `cyclimb.figures.uncertainty` and `cyclimb.figures.subjects`.
+- `cyclimb.figures.linkage`: the stick figure of the five-bar linkage and the joint-moment
+  curves; `cyclimb.figures.explorer`: the explorer's figure, built once and redrawn in
+  layers for each control change.
 - `cyclimb.figures.style`: `save_figure` (byte-stable ``<id>.png``, and ``.pdf`` if asked),
   `crank_angle_axis`, and the placeholders `not_reachable_panel` and
   `pending_panel` that make a figure say on its face why it carries no curve.

@@ -123,7 +123,8 @@ class ExplorerFigure:
         from PIL import Image
 
         buf = io.BytesIO()
-        Image.fromarray(self.render()).save(buf, format="png", compress_level=compress_level)
+        rgb = Image.fromarray(self.render()).convert("RGB")  # the figure is opaque
+        rgb.save(buf, format="png", compress_level=compress_level)
         return buf.getvalue()
 
     def _mark(self, layer: str) -> None:
