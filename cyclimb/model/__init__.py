@@ -10,7 +10,11 @@
 - :mod:`~cyclimb.model.partition`: static and kinematic parts (A.1-A.15).
 - :mod:`~cyclimb.model.solver`: the one assembly, :func:`solve`, used by every study; with
   ``keep_state=True`` it also returns the linkage state (:class:`State`) it solved.
-- :mod:`~cyclimb.model.pose`: joint positions at given crank angles, :func:`pose`.
+- :mod:`~cyclimb.model.pose`: joint positions at given crank angles, :func:`pose`, and the
+  knee branch on the crank-axis side, :func:`crank_side_branch`.
+- :mod:`~cyclimb.model.power`: pedal velocity, crank power and joint powers.
+- :mod:`~cyclimb.model.readings`: the default-reading rule applied to the options that
+  change the reach (:data:`~cyclimb.model.readings.GEOMETRY_OPTIONS`).
 - :mod:`~cyclimb.model.kernel`: the same equations fused into one compiled pass (numba),
   ``solve(..., engine='numba')``, the default; ``engine='numpy'`` is the reference;
   :func:`solve_reduced` returns only the totals or their averages.
@@ -18,7 +22,7 @@
 May import: :mod:`cyclimb.io`. Never a study, evidence, figure, report or app module.
 """
 
-from .pose import POINTS, Pose, pose
+from .pose import POINTS, Pose, crank_side_branch, pose
 from .solver import (
     CONDITION_RANGES,
     DISTAL,
@@ -46,6 +50,7 @@ __all__ = [
     "Result",
     "State",
     "check_condition",
+    "crank_side_branch",
     "geometry",
     "pose",
     "reachable_saddle",

@@ -141,6 +141,25 @@ def _scale(s, v):
     return np.asarray(s)[..., None] * v
 
 
+def pedal_velocity(q1, q1_d, *, l_c):
+    """Velocity of the pedal, ``l_c q1_d (cos q1, -sin q1)`` [m/s], shape ``(..., 2)``.
+
+    The first terms of eq. 3.17, l_c (sin q1, cos q1), differentiated in time; the
+    ``P_d`` of :func:`linkage`.
+
+    Parameters
+    ----------
+    q1 : array_like
+        Crank angle [rad] (from +y, clockwise).
+    q1_d : array_like
+        Crank speed [rad/s], broadcasting with ``q1``.
+    l_c : array_like
+        Crank length [m].
+    """
+    q1 = np.asarray(q1, dtype=float)
+    return _scale(l_c * q1_d, np.stack([np.cos(q1), -np.sin(q1)], axis=-1))
+
+
 def linkage(q1, q1_d, q1_dd, *, l_c, l_f, l_s, l_t, l_x, l_y, foot_reference="vertical",
             knee_branch="plus", foot: FootAngle | None = None) -> Linkage:
     """Solve the loop equation 3.17 and its first two time derivatives.
@@ -179,7 +198,7 @@ def linkage(q1, q1_d, q1_dd, *, l_c, l_f, l_s, l_t, l_x, l_y, foot_reference="ve
     e_c = np.stack([np.sin(q1), np.cos(q1)], axis=-1)
     e_c_perp = np.stack([np.cos(q1), -np.sin(q1)], axis=-1)  # d e_c / d q1
     P = _scale(l_c, e_c)
-    P_d = _scale(l_c * q1_d, e_c_perp)
+    P_d = pedal_velocity(q1, q1_d, l_c=l_c)
     P_dd = _scale(l_c * q1_dd, e_c_perp) - _scale(l_c * q1_d**2, e_c)
     # Ankle = pedal + foot vector.
     e_f = unit(fa.phi_f)

@@ -35,18 +35,20 @@ POINTS = ("O", "P", "A", "K", "H")
 class Pose:
     """Joint positions and segment angles at each crank angle.
 
+    ``S`` is the shape of the saddle heights asked for (``()`` for one height).
+
     Attributes
     ----------
     q1 : ndarray, shape (n,)
         Crank angles [rad].
-    points : ndarray, shape (n, 5, 2)
+    points : ndarray, shape S + (n, 5, 2)
         Positions [m] of ``O, P, A, K, H`` (:data:`POINTS`); NaN where the linkage cannot
         close at that crank angle.
-    phi_f, theta1, theta2 : ndarray, shape (n,)
+    phi_f, theta1, theta2 : ndarray, shape S + (n,)
         Foot, shank and thigh angles from +x [rad].
-    l_y : float
+    l_y : float or ndarray, shape S
         Hip height above the crank axis [m] (NaN if the reading puts no hip at this height).
-    closes : ndarray of bool, shape (n,)
+    closes : ndarray of bool, shape S + (n,)
         Whether the linkage closes at each crank angle.
     """
 
@@ -55,15 +57,30 @@ class Pose:
     phi_f: np.ndarray
     theta1: np.ndarray
     theta2: np.ndarray
-    l_y: float
+    l_y: float | np.ndarray
     closes: np.ndarray
 
     def point(self, name: str) -> np.ndarray:
-        """Positions of one point [m], shape (n, 2)."""
-        return self.points[:, POINTS.index(name)]
+        """Positions of one point [m], shape S + (n, 2)."""
+        return self.points[..., POINTS.index(name), :]
+
+    @property
+    def knee_flexion_deg(self) -> np.ndarray:
+        """Angle between thigh (hip -> knee) and shank (knee -> ankle) [deg], S + (n,);
+        0 for a straight leg, NaN where the linkage cannot close."""
+        thigh = self.point("K") - self.point("H")
+        shank = self.point("A") - self.point("K")
+        with np.errstate(invalid="ignore"):
+            c = (thigh * shank).sum(-1) / (np.linalg.norm(thigh, axis=-1)
+                                           * np.linalg.norm(shank, axis=-1))
+            return np.degrees(np.arccos(np.clip(c, -1.0, 1.0)))
 
     def to_frame(self) -> pd.DataFrame:
-        """Tidy table: one row per crank angle and point (``crank_angle_deg, point, x_m, y_m``)."""
+        """Tidy table: one row per crank angle and point (``crank_angle_deg, point, x_m, y_m``);
+        one saddle height only."""
+        if self.points.ndim != 3:
+            raise ValueError("to_frame needs the pose at one saddle height; this one has "
+                             f"heights of shape {self.points.shape[:-3]}")
         n = len(self.q1)
         return pd.DataFrame({
             "crank_angle_deg": np.repeat(np.degrees(self.q1), len(POINTS)),
@@ -73,7 +90,7 @@ class Pose:
         })
 
 
-def pose(crank_angle_deg, *, saddle_pct: float, model: str = "consistent",
+def pose(crank_angle_deg, *, saddle_pct, model: str = "consistent",
          options: Options | None = None, rider: Rider | None = None,
          bike: Bike | None = None) -> Pose:
     """Joint positions of the leg at the given crank angles (static: zero rates).
@@ -82,8 +99,8 @@ def pose(crank_angle_deg, *, saddle_pct: float, model: str = "consistent",
     ----------
     crank_angle_deg : array_like, shape (n,) or scalar
         Crank angles [deg] from top dead centre, clockwise.
-    saddle_pct : float
-        Saddle height [% of l_f + l_s + l_t] under the options' saddle-height reading.
+    saddle_pct : array_like, shape S
+        Saddle height(s) [% of l_f + l_s + l_t] under the options' saddle-height reading.
     model : {'consistent', 'printed'}
         Whose resolved options (defaults) apply; positions are the loop equation's (see the
         module notes).
@@ -93,24 +110,56 @@ def pose(crank_angle_deg, *, saddle_pct: float, model: str = "consistent",
     Returns
     -------
     Pose
+        Arrays of shape S + (n, ...); ``l_y`` a float for one height.
     """
     opts = (options or Options()).resolve(model)
     rider = rider or thesis_rider()
     bike = bike or thesis_bike()
     seg = geometry(rider, bike, opts)
     q1 = np.radians(np.atleast_1d(np.asarray(crank_angle_deg, dtype=float)))
-    l_y = float(reach.hip_height_or_nan(saddle_pct, L=float(seg.L), l_x=bike.l_x, l_c=bike.l_c,
-                                        saddle_definition=opts.saddle_definition))
+    l_y = reach.hip_height_or_nan(np.asarray(saddle_pct, dtype=float), L=float(seg.L),
+                                  l_x=bike.l_x, l_c=bike.l_c,
+                                  saddle_definition=opts.saddle_definition)
     with np.errstate(invalid="ignore"):
         lk = kinematics.linkage(q1, 0.0, 0.0, l_c=bike.l_c, l_f=float(seg.l_f),
-                                l_s=float(seg.l_s), l_t=float(seg.l_t), l_x=bike.l_x, l_y=l_y,
+                                l_s=float(seg.l_s), l_t=float(seg.l_t), l_x=bike.l_x,
+                                l_y=np.asarray(l_y)[..., None],
                                 foot_reference=opts.foot_reference,
                                 knee_branch=opts.knee_branch)
-    n = len(q1)
-    H = np.broadcast_to(lk.Hp, (n, 2))
-    points = np.stack([np.zeros((n, 2)), lk.P, lk.A, np.asarray(lk.K), H], axis=1)
+    shape = np.shape(l_y) + (len(q1),)
+    vec = lambda v: np.broadcast_to(v, shape + (2,))  # noqa: E731
+    points = np.stack([vec(0.0), vec(lk.P), vec(lk.A), vec(lk.K), vec(lk.Hp)], axis=-2)
     closes = np.isfinite(lk.theta1) & np.isfinite(lk.theta2)
-    points = np.where(closes[:, None, None], points, np.nan)
-    return Pose(q1=q1, points=points, phi_f=np.asarray(lk.phi_f, dtype=float),
+    points = np.where(closes[..., None, None], points, np.nan)
+    return Pose(q1=q1, points=points,
+                phi_f=np.broadcast_to(np.asarray(lk.phi_f, dtype=float), shape),
                 theta1=np.where(closes, lk.theta1, np.nan),
-                theta2=np.where(closes, lk.theta2, np.nan), l_y=l_y, closes=closes)
+                theta2=np.where(closes, lk.theta2, np.nan),
+                l_y=float(l_y) if np.ndim(l_y) == 0 else l_y, closes=closes)
+
+
+def crank_side_branch(saddle_pct, *, foot_reference: str, saddle_definition: str,
+                      rider: Rider | None = None, bike: Bike | None = None) -> str:
+    """Knee branch of the consistent model that puts the knee on the crank-axis side of the
+    hip-ankle line.
+
+    Evaluated at top dead centre with the thesis's foot angle (eq. 3.72): the branch whose
+    knee K and the crank axis O lie on the same side of the line from ankle A to hip H
+    (same sign of ``(H - A) x (K - A)`` and ``(H - A) x (O - A)``).
+
+    Raises
+    ------
+    ValueError
+        If neither branch does (or the linkage cannot close at this height).
+    """
+    for branch in ("plus", "minus"):
+        p = pose(0.0, saddle_pct=saddle_pct, model="consistent",
+                 options=Options(foot_reference=foot_reference,
+                                 saddle_definition=saddle_definition, knee_branch=branch),
+                 rider=rider, bike=bike)
+        A, K, H = (p.point(name)[0] for name in ("A", "K", "H"))
+        d = H - A
+        if np.sign(kinematics.cross(d, K - A)) == np.sign(kinematics.cross(d, -A)):
+            return branch
+    raise ValueError(f"no knee branch on the crank side at saddle {saddle_pct:g} % "
+                     f"({foot_reference} foot, {saddle_definition} saddle)")

@@ -18,7 +18,16 @@ from typing import Protocol
 import numpy as np
 import pandas as pd
 
-from cyclimb.model import anthropometry, bicycle, dynamics, kinematics, mass_centres, printed, reach
+from cyclimb.model import (
+    anthropometry,
+    bicycle,
+    dynamics,
+    kinematics,
+    mass_centres,
+    power,
+    printed,
+    reach,
+)
 from cyclimb.model.dynamics import JointLoads, JointMoment
 from cyclimb.model.kinematics import Linkage
 from cyclimb.model.mass_centres import MassCentres
@@ -105,10 +114,9 @@ class State:
     @property
     def crank_power(self):
         """Power the foot delivers to the pedal, ``-F_P . P_d`` [W], ``S + (n,)``
-        (consistent model only)."""
-        v = self.pedal_velocity
-        F = -np.asarray(self.loads.F_P)
-        return F[..., 0] * v[..., 0] + F[..., 1] * v[..., 1]
+        (consistent model only; :func:`cyclimb.model.power.crank_power`)."""
+        v = self.pedal_velocity  # raises for the printed model
+        return power.crank_power(-np.asarray(self.loads.F_P), v)
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,7 @@ Glossary (SI units):
 - ``F_on_pedal``: force the foot applies to the pedal, ``(..., 2)`` [N] = minus the pedal
   load on the foot of :func:`cyclimb.model.dynamics.pedal_load`.
 - ``v_P = l_c q1_d (cos q1, -sin q1)``: pedal velocity [m/s] (eq. 3.17 differentiated).
-- crank power = F_on_pedal . v_P [W].
+- crank power = F_on_pedal . v_P [W] (both from :mod:`cyclimb.model.power`).
 
 How F_R is scaled (``power_load``):
 
@@ -50,6 +50,7 @@ from cyclimb.model.params import (
     thesis_rider,
     with_values,
 )
+from cyclimb.model.power import crank_power_at
 from cyclimb.model.solver import JOINTS, solve
 from cyclimb.studies.sweeps import options_string
 
@@ -71,32 +72,6 @@ def reference_power(bike=None) -> float:
     """
     bike = bike or thesis_bike()
     return float(bike.F_R * bike.l_c * rpm_to_rad_s(REFERENCE_RPM))
-
-
-def pedal_velocity(q1, q1_d, *, l_c):
-    """Pedal velocity l_c q1_d (cos q1, -sin q1) [m/s], shape (..., 2) (eq. 3.17, 1st terms)."""
-    q1 = np.asarray(q1, dtype=float)
-    v = np.asarray(l_c * np.asarray(q1_d, dtype=float))
-    return np.stack(np.broadcast_arrays(v * np.cos(q1), -v * np.sin(q1)), axis=-1)
-
-
-def crank_power(q1, q1_d, F_on_pedal, *, l_c):
-    """Instantaneous power F_on_pedal . v_P that the foot delivers to the crank [W].
-
-    Parameters
-    ----------
-    q1 : array_like, shape (...)
-        Crank angle from +y, clockwise [rad].
-    q1_d : array_like
-        Crank speed [rad/s], broadcasting with ``q1``.
-    F_on_pedal : array_like, shape (..., 2)
-        Force of the foot on the pedal in the bicycle frame [N].
-    l_c : float
-        Crank length [m].
-    """
-    v = pedal_velocity(q1, q1_d, l_c=l_c)
-    F = np.asarray(F_on_pedal, dtype=float)
-    return F[..., 0] * v[..., 0] + F[..., 1] * v[..., 1]
 
 
 def applied_load(model, q1, *, F_R, xdd=0.0, mu=0.0, M_BR, g, options: Options | None = None,
@@ -149,7 +124,7 @@ def force_for_power(power, rpm, *, model="consistent", options: Options | None =
     def mean_power(F_R):
         F = applied_load(model, q1, F_R=F_R, xdd=accel[..., None], mu=mu[..., None], M_BR=M_BR,
                          g=bike.g, options=options, power_load=power_load)
-        return np.mean(crank_power(q1, q1_d, F, l_c=bike.l_c), axis=-1)
+        return np.mean(crank_power_at(q1, q1_d, F, l_c=bike.l_c), axis=-1)
 
     p0 = mean_power(0.0)
     p1 = mean_power(1.0) - p0

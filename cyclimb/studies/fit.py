@@ -31,13 +31,17 @@ import numpy as np
 
 from cyclimb import io
 from cyclimb import model as model_mod
-from cyclimb.model import kinematics, params, reach
+from cyclimb.model import params, reach
 from cyclimb.model.params import MODELS, Options, thesis_bike, thesis_rider, with_values
+from cyclimb.model.readings import GEOMETRY_OPTIONS
 
 USES = ("recreation", "rehabilitation", "competition")
 DISCLAIMER = ("cyclimb is a research model of one planar leg (thesis chapter 3), not a clinical "
               "tool: this is not medical advice. Ask a qualified bike fitter or clinician.")
-GEOMETRY_OPTIONS = ("saddle_definition", "foot_reference", "knee_branch")
+#: Options of the readings the fit reports, for both models: those that change the loop
+#: equation's geometry (the fit's knee flexion is the loop equation's for both models; the
+#: printed model keeps its default quadratic constant).
+FIT_OPTIONS = GEOMETRY_OPTIONS["consistent"]
 #: Saddle heights scanned for the knee-flexion rules [% of L] (the reach scan's range and step).
 SCAN_PCT = np.arange(1.0, 200.0 + 1e-9, 0.01)
 #: Allowed inseam [m]: positive, and shorter than the leg (checked against H too).
@@ -88,7 +92,7 @@ def recommendation(use: str) -> Recommendation:
 
 def option_grid(model: str):
     """Every resolved Options of ``model`` over the geometry options it leaves open."""
-    return params.option_grid(model, GEOMETRY_OPTIONS)
+    return params.option_grid(model, FIT_OPTIONS)
 
 
 def knee_flexion_bdc(saddle_pct, *, opts: Options, rider, bike):
@@ -109,22 +113,12 @@ def knee_flexion_bdc(saddle_pct, *, opts: Options, rider, bike):
 
     Notes
     -----
-    Positions from :func:`cyclimb.model.kinematics.linkage` (the loop equation 3.17) at
-    q1 = pi (crank at 6 o'clock) for both models: the printed angle equations do not close
-    the loop (erratum E-3.26), so they give no joint positions.
+    :attr:`cyclimb.model.Pose.knee_flexion_deg` of the loop equation 3.17 at q1 = pi (crank
+    at 6 o'clock) for both models: the printed angle equations do not close the loop
+    (erratum E-3.26), so they give no joint positions.
     """
-    seg = model_mod.geometry(rider, bike, opts)
-    l_y = reach.hip_height_or_nan(saddle_pct, L=seg.L, l_x=bike.l_x, l_c=bike.l_c,
-                                  saddle_definition=opts.saddle_definition)
-    with np.errstate(invalid="ignore"):
-        lk = kinematics.linkage(np.pi, 0.0, 0.0, l_c=bike.l_c, l_f=seg.l_f, l_s=seg.l_s,
-                                l_t=seg.l_t, l_x=bike.l_x, l_y=l_y,
-                                foot_reference=opts.foot_reference, knee_branch=opts.knee_branch)
-        thigh = lk.K - lk.Hp
-        shank = lk.A - lk.K
-        c = (thigh * shank).sum(-1) / (np.linalg.norm(thigh, axis=-1)
-                                       * np.linalg.norm(shank, axis=-1))
-        return np.degrees(np.arccos(np.clip(c, -1.0, 1.0)))
+    leg = model_mod.pose(180.0, saddle_pct=saddle_pct, options=opts, rider=rider, bike=bike)
+    return leg.knee_flexion_deg[..., 0]
 
 
 def pct_for_flexion(low_deg, high_deg, *, opts, rider, bike):

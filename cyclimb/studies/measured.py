@@ -37,6 +37,7 @@ from scipy.interpolate import CubicSpline
 
 from cyclimb.model import kinematics
 from cyclimb.model.params import Options, rpm_to_rad_s, thesis_bike, thesis_rider
+from cyclimb.model.power import crank_power_at
 from cyclimb.model.solver import JOINTS, Result, geometry, solve
 
 TWO_PI = 2.0 * np.pi
@@ -346,8 +347,6 @@ def solve_measured(load: MeasuredLoad, *, saddle_pct, rpm=None, accel=0.0, offse
 def mean_crank_power(load: MeasuredLoad, *, rpm=None, n_angles=360, l_c=None, l_f=None,
                      foot_reference="vertical"):
     """Mean power the measured load delivers to the crank [W] (F_on_pedal . v_P)."""
-    from cyclimb.studies.constant_power import crank_power
-
     bike = thesis_bike()
     l_c = bike.l_c if l_c is None else l_c
     if l_f is None:
@@ -356,7 +355,7 @@ def mean_crank_power(load: MeasuredLoad, *, rpm=None, n_angles=360, l_c=None, l_
     q1 = np.arange(n_angles) * (TWO_PI / n_angles)
     q1_d = rpm_to_rad_s(rpm)
     foot = load.foot(q1, q1_d, 0.0, l_c=l_c, l_f=l_f, foot_reference=foot_reference)
-    return float(np.mean(crank_power(q1, q1_d, load.on_pedal(q1, foot), l_c=l_c)))
+    return float(np.mean(crank_power_at(q1, q1_d, load.on_pedal(q1, foot), l_c=l_c)))
 
 
 def peak_table(res: Result, *, label) -> pd.DataFrame:

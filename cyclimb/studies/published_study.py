@@ -11,7 +11,7 @@ foot reading, as tidy tables (verdicts are :mod:`cyclimb.evidence.published`'s j
   (vertical l_y, hypotenuse), each at a saddle height the linkage reaches, with the knee on
   the crank-axis side of the hip-ankle line (``knee_branch='plus'`` for the vertical foot,
   ``'minus'`` for the horizontal one at the Table 4.1 geometry, found by
-  :func:`crank_side_branch`).
+  :func:`cyclimb.model.crank_side_branch`).
 
 The measured data's own cadence and power, before scaling (``published_loads.csv``):
 Park & Caldwell: 60 / 1.914 s = 31.35 rpm (tFinal of the source code that uses the data);
@@ -37,8 +37,9 @@ import numpy as np
 import pandas as pd
 
 from cyclimb.io import external
-from cyclimb.model import JOINTS, geometry, kinematics
+from cyclimb.model import JOINTS, crank_side_branch, geometry
 from cyclimb.model.params import Options, thesis_bike, thesis_rider, with_values
+from cyclimb.model.power import facing, joint_powers
 from cyclimb.model.reach import hip_height
 from cyclimb.model.solver import reachable_saddle
 from cyclimb.studies import constant_power, joint_power, measured, sweeps
@@ -89,39 +90,14 @@ class Reading:
                        saddle_definition=self.saddle_definition, knee_branch=self.knee_branch)
 
 
-def crank_side_branch(*, foot_reference, saddle_definition, saddle_pct, rider=None,
-                      bike=None) -> str:
-    """Knee branch that puts the knee on the crank-axis side of the hip-ankle line.
-
-    Evaluated at top dead centre with the thesis's foot angle (eq. 3.72): the branch whose
-    knee K and the crank axis O lie on the same side of the line from ankle A to hip Hp
-    (same sign of ``(Hp - A) x (K - A)`` and ``(Hp - A) x (O - A)``).
-    """
-    rider = rider or thesis_rider()
-    bike = bike or thesis_bike()
-    opts = Options(foot_reference=foot_reference,
-                   saddle_definition=saddle_definition).resolve("consistent")
-    seg = geometry(rider, bike, opts)
-    l_y = hip_height(saddle_pct, L=seg.L, l_x=bike.l_x, l_c=bike.l_c,
-                     saddle_definition=saddle_definition)
-    for branch in ("plus", "minus"):
-        lk = kinematics.linkage(np.zeros(1), 0.0, 0.0, l_c=bike.l_c, l_f=seg.l_f, l_s=seg.l_s,
-                                l_t=seg.l_t, l_x=bike.l_x, l_y=l_y,
-                                foot_reference=foot_reference, knee_branch=branch)
-        d = lk.Hp - lk.A
-        if np.sign(kinematics.cross(d, lk.K - lk.A)[0]) == np.sign(kinematics.cross(d, -lk.A)[0]):
-            return branch
-    raise ValueError(f"no knee branch on the crank side at saddle {saddle_pct:g} % "
-                     f"({foot_reference} foot, {saddle_definition} saddle)")
-
-
 def readings(model, specs, *, rider=None, bike=None) -> list[Reading]:
     """Readings from config entries ``{foot_reference, saddle_definition, saddle_pct}``.
 
     A height the linkage does not close at is computed at the nearest one it closes at
     (0.1 % grid; e.g. 100 % -> 99.4 % with the hip-to-pedal saddle, erratum E-REACH).
-    consistent: knee branch on the crank side (:func:`crank_side_branch`). printed: only
-    entries with the horizontal foot (fixed by its equations), with its default branch.
+    consistent: knee branch on the crank side (:func:`cyclimb.model.crank_side_branch`).
+    printed: only entries with the horizontal foot (fixed by its equations), with its
+    default branch.
 
     Raises
     ------
@@ -144,9 +120,9 @@ def readings(model, specs, *, rider=None, bike=None) -> list[Reading]:
         if model == "printed":
             branch = Options().resolve("printed").knee_branch
         else:
-            branch = crank_side_branch(foot_reference=s["foot_reference"],
+            branch = crank_side_branch(pct, foot_reference=s["foot_reference"],
                                        saddle_definition=s["saddle_definition"],
-                                       saddle_pct=pct, rider=rider, bike=bike)
+                                       rider=rider, bike=bike)
         out.append(Reading(s["foot_reference"], s["saddle_definition"], pct, branch, asked))
     return out
 
@@ -250,7 +226,7 @@ def readings_table(model, rs, *, rider=None, bike=None) -> pd.DataFrame:
         if model == "consistent":
             st = joint_power.leg(measured.thesis_load(), saddle_pct=r.saddle_pct, rpm=64.0,
                                  options=r.options(model), rider=rider, bike=bike)
-            f = float(joint_power.facing(st.linkage))
+            f = float(facing(st.linkage))
             row.update(reachable=bool(st.reachable), rider_faces="+x" if f > 0 else "-x",
                        pedalling="forward" if f > 0 else "backward (crank clockwise from +y, "
                        "the rider facing -x)")
@@ -474,7 +450,7 @@ def _fixed_cadence_value(rec, spec, r, model, P, extra, cache, n_angles):
         return _row(rec, spec, r, model, np.nan, "undefined", "linkage not reachable", **extra)
     extra = {**extra, "mean_crank_power_W": float(work["crank_work_J"].iloc[0] * rpm / 60.0)}
     if q == "knee_flexor_onset":
-        jp = joint_power.joint_powers(st.linkage, *st.moments())
+        jp = joint_powers(st.linkage, *st.moments())
         onset = float(joint_power.flexor_onset_deg(st.result.q1, jp.moment["knee"]))
         why = "" if np.isfinite(onset) else (
             "the knee moment does not turn from extensor to flexor within 0-180 deg")

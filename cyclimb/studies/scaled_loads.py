@@ -33,8 +33,8 @@ import numpy as np
 from cyclimb.model import JOINTS, Result, geometry, solve
 from cyclimb.model.dynamics import JointMoment
 from cyclimb.model.params import Options, rpm_to_rad_s, thesis_bike, thesis_rider
+from cyclimb.model.power import crank_power_at
 from cyclimb.studies import measured
-from cyclimb.studies.constant_power import crank_power
 
 TWO_PI = 2.0 * np.pi
 
@@ -68,7 +68,7 @@ def shape_power(load: measured.MeasuredLoad, rpm, *, options: Options | None = N
     foot = load.foot(q1, q1_d, 0.0, l_c=bike.l_c, l_f=seg.l_f,
                      foot_reference=opts.foot_reference)
     F = load.on_pedal(q1, foot)
-    return np.mean(crank_power(q1, q1_d, F, l_c=bike.l_c), axis=-1)
+    return np.mean(crank_power_at(q1, q1_d, F, l_c=bike.l_c), axis=-1)
 
 
 def force_scale(load: measured.MeasuredLoad, *, power, rpm, options: Options | None = None,

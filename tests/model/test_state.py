@@ -3,7 +3,7 @@
 The state must be the one the moments come from (the kernel's moments, to round-off), a
 closed linkage (segment lengths), with velocities that are the time derivatives of the
 positions (central differences of :func:`pose`), and a crank power that closes the power
-balance of the joint powers (:mod:`cyclimb.studies.joint_power`).
+balance of the joint powers (:mod:`cyclimb.model.power`).
 """
 
 from __future__ import annotations
@@ -11,9 +11,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cyclimb.model import JOINTS, POINTS, geometry, pose, solve
+from cyclimb.model import JOINTS, POINTS, geometry, pose, power, solve
 from cyclimb.model.params import Options, rpm_to_rad_s, thesis_bike, thesis_rider
-from cyclimb.studies import joint_power
 
 RPM = [10.0, 64.0, 130.0]
 ACCEL = [[0.0], [5.0]]
@@ -77,10 +76,10 @@ def test_state_crank_power_closes_the_power_balance(accel):
     res = solve(RPM, accel, 80.0, 0.02, model="consistent", keep_state=True)
     st = res.state
     seg = geometry(thesis_rider(), thesis_bike(), opts)
-    jp = joint_power.joint_powers(st.linkage, res.ankle.total, res.knee.total, res.hip.total)
+    jp = power.joint_powers(st.linkage, res.ankle.total, res.knee.total, res.hip.total)
     rhs = (st.crank_power
-           + joint_power.segment_energy_rate(st.linkage, st.centres, seg, g=thesis_bike().g)
-           - joint_power.frame_power(st.centres, seg, accel,
+           + power.segment_energy_rate(st.linkage, st.centres, seg, g=thesis_bike().g)
+           - power.frame_power(st.centres, seg, accel,
                                      travel_direction=opts.travel_direction))
     residual = sum(jp.power.values()) - rhs
     assert np.max(np.abs(residual)) < 1e-8 * np.max(np.abs(st.crank_power))
@@ -114,3 +113,29 @@ def test_pose_at_an_unreachable_height_is_nan():
     p = pose([0.0, 180.0], saddle_pct=100.0)
     assert not p.closes[1]  # bottom dead centre cannot close
     assert np.isnan(p.point("K")[1]).all()
+
+
+def test_pose_over_saddle_heights_is_the_pose_at_each():
+    heights = np.array([60.0, 85.0, 100.0])
+    deg = np.arange(0.0, 360.0, 30.0)
+    many = pose(deg, saddle_pct=heights)
+    assert many.points.shape == (3, len(deg), len(POINTS), 2)
+    for i, pct in enumerate(heights):
+        one = pose(deg, saddle_pct=pct)
+        np.testing.assert_array_equal(many.points[i], one.points)
+        np.testing.assert_array_equal(many.closes[i], one.closes)
+        assert many.l_y[i] == one.l_y
+    with pytest.raises(ValueError, match="one saddle height"):
+        many.to_frame()
+
+
+def test_knee_flexion_follows_the_law_of_cosines():
+    # hip-ankle distance d closes the thigh-shank triangle: d^2 = l_s^2 + l_t^2 - 2 l_s l_t
+    # cos(180 deg - flexion), the interior knee angle being 180 deg minus the flexion
+    seg = geometry(thesis_rider(), thesis_bike(), Options().resolve("consistent"))
+    p = pose(np.arange(0.0, 360.0, 5.0), saddle_pct=np.array([[70.0], [90.0]]))
+    d = np.linalg.norm(p.point("H") - p.point("A"), axis=-1)
+    interior = np.degrees(np.arccos((seg.l_s**2 + seg.l_t**2 - d**2) / (2 * seg.l_s * seg.l_t)))
+    assert p.closes.all()
+    np.testing.assert_allclose(p.knee_flexion_deg, 180.0 - interior, rtol=0, atol=1e-9)
+    assert 10.0 < np.min(p.knee_flexion_deg) < np.max(p.knee_flexion_deg) < 170.0

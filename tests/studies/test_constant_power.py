@@ -5,6 +5,7 @@ import pytest
 
 from cyclimb.model import bicycle
 from cyclimb.model.params import Options, rpm_to_rad_s, thesis_bike, thesis_rider
+from cyclimb.model.power import crank_power_at
 from cyclimb.studies import constant_power as cp
 
 RPM = np.arange(40.0, 141.0, 1.0)
@@ -31,7 +32,7 @@ def test_force_holds_power_exactly(model, opts, power_load, factor, angles, bike
     M_BR = bicycle.bicycle_rider_mass(bike.M_B, thesis_rider().M_R)
     F = cp.applied_load(model, angles, F_R=F_R[:, None], M_BR=M_BR, g=bike.g, options=opts,
                         power_load=power_load)
-    power = np.mean(cp.crank_power(angles, q1_d[:, None], F, l_c=bike.l_c), axis=-1)
+    power = np.mean(crank_power_at(angles, q1_d[:, None], F, l_c=bike.l_c), axis=-1)
     np.testing.assert_allclose(power, P, rtol=0, atol=1e-9)
 
 
@@ -43,7 +44,7 @@ def test_force_for_power_with_acceleration_and_friction(angles, bike):
     F_R = cp.force_for_power(P, 90.0, options=opts, accel=3.0, mu=0.05)
     F = cp.applied_load("consistent", angles, F_R=F_R, xdd=3.0, mu=0.05, M_BR=90.0, g=bike.g,
                         options=opts)
-    assert np.mean(cp.crank_power(angles, rpm_to_rad_s(90.0), F, l_c=bike.l_c)) == \
+    assert np.mean(crank_power_at(angles, rpm_to_rad_s(90.0), F, l_c=bike.l_c)) == \
         pytest.approx(P, abs=1e-9)
 
 

@@ -80,10 +80,23 @@ def test_knee_flexion_decreases_with_saddle_height_and_ignores_branch():
                                  rider=rider, bike=bike)
     assert np.all(np.diff(plus) < 0)  # a higher hip straightens the leg
     np.testing.assert_allclose(plus, minus, atol=1e-9)  # mirror image about hip-ankle line
-    # straight leg when the hip-ankle distance equals l_s + l_t: flexion 0 at the reach edge
-    assert fit.knee_flexion_bdc(200.0, opts=Options().resolve("consistent"), rider=rider,
-                                bike=bike) != fit.knee_flexion_bdc(  # NaN: cannot close
-        200.0, opts=Options().resolve("consistent"), rider=rider, bike=bike)
+
+
+
+def test_knee_straightens_at_the_reach_edge_and_cannot_close_beyond():
+    # the leg is straight (flexion 0) where the hip-ankle distance reaches l_s + l_t: on the
+    # 0.01 % scan the highest height that closes at BDC is within a few degrees of straight
+    # (flexion ~ sqrt of the distance left, about 1.6 deg 0.01 % below the edge), and every
+    # height above it cannot close (NaN), up to 200 %
+    rider, bike = thesis_rider(), thesis_bike()
+    flex = fit.knee_flexion_bdc(fit.SCAN_PCT, opts=Options().resolve("consistent"), rider=rider,
+                                bike=bike)
+    edge = np.flatnonzero(np.isfinite(flex))[-1]
+    assert 0.0 < flex[edge] < 3.0
+    assert np.all(np.diff(flex[edge - 50:edge + 1]) < 0)  # straightening towards the edge
+    assert np.isnan(flex[edge + 1:]).all() and fit.SCAN_PCT[-1] == pytest.approx(200.0)
+    assert np.isnan(fit.knee_flexion_bdc(200.0, opts=Options().resolve("consistent"),
+                                         rider=rider, bike=bike))
 
 
 @pytest.mark.parametrize("argv,option", [

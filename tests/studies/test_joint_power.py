@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from cyclimb.io import external
-from cyclimb.model import kinematics, mass_centres
+from cyclimb.model import kinematics, mass_centres, power
 from cyclimb.model.params import Options
 from cyclimb.studies import joint_power as jp
 from cyclimb.studies import measured as me
@@ -21,7 +21,7 @@ READINGS = [  # (options, saddle %): both foot readings, both knee branches, bot
 
 
 def _peak_crank(st):
-    return np.max(np.abs(jp.crank_power(st.linkage, st.F_on_pedal)))
+    return np.max(np.abs(power.crank_power(st.F_on_pedal, st.linkage.P_d)))
 
 
 @pytest.mark.parametrize(("opts", "pct"), READINGS)
@@ -51,9 +51,9 @@ def test_balance_holds_with_a_measured_pedal_angle():
 def test_a_wrong_knee_sign_fails_the_balance():
     st = jp.leg(me.thesis_load(), saddle_pct=75.0, rpm=64.0, n_angles=72)
     M_a, M_k, M_h = st.moments()
-    p = jp.joint_powers(st.linkage, M_a, -M_k, M_h)
-    rhs = (jp.crank_power(st.linkage, st.F_on_pedal)
-           + jp.segment_energy_rate(st.linkage, st.centres, st.segments, g=st.g))
+    p = power.joint_powers(st.linkage, M_a, -M_k, M_h)
+    rhs = (power.crank_power(st.F_on_pedal, st.linkage.P_d)
+           + power.segment_energy_rate(st.linkage, st.centres, st.segments, g=st.g))
     # measured: the residual peaks at 3.95 x the peak crank power (570 W)
     assert np.max(np.abs(sum(p.power.values()) - rhs)) > 1.0 * _peak_crank(st)
 
@@ -71,7 +71,7 @@ def test_energy_rate_is_the_time_derivative_of_the_energy(geo, seg):
     g = 9.80665
     E = sum(0.5 * m * np.sum(v**2, -1) + 0.5 * I_cg * om**2 + m * g * G[..., 1]
             for m, I_cg, G, v, om in parts)
-    rate = jp.segment_energy_rate(lk, mc, seg, g=g)
+    rate = power.segment_energy_rate(lk, mc, seg, g=g)
     fd = np.gradient(E, t, edge_order=2)
     assert np.max(np.abs((fd - rate)[5:-5])) < 1e-5 * np.max(np.abs(rate))
 
@@ -80,9 +80,9 @@ def test_over_a_revolution_the_joints_do_the_crank_work():
     # dE/dt of a periodic motion averages to zero over a revolution, so the joints' net work
     # equals the crank's; the rectangle rule over 360 angles is spectrally accurate (1e-9).
     st = jp.leg(me.thesis_load(), saddle_pct=[72.0, 80.0], rpm=64.0, n_angles=360)
-    p = jp.joint_powers(st.linkage, *st.moments())
+    p = power.joint_powers(st.linkage, *st.moments())
     joints = jp.work_per_revolution(sum(p.power.values()), st.rpm)
-    crank = jp.work_per_revolution(jp.crank_power(st.linkage, st.F_on_pedal), st.rpm)
+    crank = jp.work_per_revolution(power.crank_power(st.F_on_pedal, st.linkage.P_d), st.rpm)
     np.testing.assert_allclose(joints, crank, rtol=1e-9)
     # 500 N tangent to a 0.17 m crank: 500 x 0.17 x 2 pi J per revolution
     np.testing.assert_allclose(crank, 500 * 0.17 * 2 * np.pi, rtol=1e-12)
@@ -92,7 +92,7 @@ def test_group_work_sums_to_each_joint_and_shares_to_100():
     st = jp.leg(me.thesis_load(), saddle_pct=75.0, rpm=60.0, n_angles=360)
     w = jp.group_work(st)
     assert list(w["group"]) == [g for j in jp.JOINTS for g in jp.GROUPS[j]]
-    p = jp.joint_powers(st.linkage, *st.moments())
+    p = power.joint_powers(st.linkage, *st.moments())
     for j in jp.JOINTS:
         rows = w[w["joint"] == j]
         net = float(jp.work_per_revolution(p.power[j], 60.0))
@@ -107,7 +107,7 @@ def test_group_work_sums_to_each_joint_and_shares_to_100():
 def test_power_is_extensor_moment_times_extension_rate_and_defaults_face_forward():
     st = jp.leg(me.thesis_load(), saddle_pct=75.0, rpm=64.0, n_angles=72)
     M_a, M_k, M_h = st.moments()
-    p = jp.joint_powers(st.linkage, M_a, M_k, M_h)
+    p = power.joint_powers(st.linkage, M_a, M_k, M_h)
     assert (p.facing == 1).all()  # Fig 3.8 foot, '+' knee: the knee on the +x side
     for j in jp.JOINTS:
         np.testing.assert_allclose(p.moment[j] * p.rate[j], p.power[j], atol=1e-12)
@@ -126,7 +126,7 @@ def test_static_hip_moment_direction_from_the_lever_arm(geo, seg):
     lk = kinematics.linkage(q1, 0.0, 0.0, **geo)
     F = 300.0
     M_h = (lk.P[..., 0] - lk.Hp[..., 0]) * F  # (P - Hp) x (0, F)
-    p = jp.joint_powers(lk, np.zeros(1), np.zeros(1), M_h)
+    p = power.joint_powers(lk, np.zeros(1), np.zeros(1), M_h)
     np.testing.assert_allclose(p.moment["hip"], -(geo["l_x"] - geo["l_c"]) * F, rtol=1e-12)
     assert p.moment["hip"][0] < 0  # flexor
 

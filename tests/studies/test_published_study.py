@@ -5,6 +5,7 @@ import pandas as pd
 import pytest
 
 from cyclimb.io import data_dir
+from cyclimb.model import crank_side_branch
 from cyclimb.studies import published_study as ps
 
 HORIZONTAL_HALF_L = {"foot_reference": "horizontal", "saddle_definition": "vertical",
@@ -15,7 +16,7 @@ HORIZONTAL_HALF_L = {"foot_reference": "horizontal", "saddle_definition": "verti
                                                      ("vertical", 50.0, "plus"),
                                                      ("horizontal", 50.0, "minus")])
 def test_crank_side_branch(foot, pct, branch):
-    got = ps.crank_side_branch(foot_reference=foot, saddle_definition="vertical", saddle_pct=pct)
+    got = crank_side_branch(pct, foot_reference=foot, saddle_definition="vertical")
     assert got == branch
     (r,) = ps.readings("consistent", [{"foot_reference": foot, "saddle_definition": "vertical",
                                        "saddle_pct": pct}])

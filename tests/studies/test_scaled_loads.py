@@ -7,6 +7,7 @@ import pytest
 from cyclimb.io import external
 from cyclimb.model import solve
 from cyclimb.model.params import Options
+from cyclimb.model.power import crank_power
 from cyclimb.studies import constant_power as cp
 from cyclimb.studies import joint_power as jp
 from cyclimb.studies import measured as me
@@ -62,7 +63,7 @@ def test_scaled_measured_load_holds_the_power(which):
     k = sl.force_scale(load, power=[60.0, 150.0, 300.0], rpm=rpm)
     for P, r, kk in zip((60.0, 150.0, 300.0), rpm, k, strict=True):
         st = jp.leg(sl.scaled_load(load, kk), rpm=r, saddle_pct=75.0)
-        mean = np.mean(jp.crank_power(st.linkage, st.F_on_pedal), axis=-1)
+        mean = np.mean(crank_power(st.F_on_pedal, st.linkage.P_d), axis=-1)
         np.testing.assert_allclose(mean, P, rtol=1e-12)
     # the shape's power is linear in the cadence (its foot angle does not depend on it)
     p = sl.shape_power(load, rpm)
