@@ -34,6 +34,7 @@ from cyclimb.model.params import (
     with_values,
 )
 from cyclimb.model.reach import SADDLE_DEFINITIONS
+from cyclimb.studies.option_words import OPTION_WORDS, VALUE_WORDS
 
 
 class OneLineParser(argparse.ArgumentParser):
@@ -58,18 +59,11 @@ def angles_arg(text: str) -> int:
     except ValueError as err:
         raise argparse.ArgumentTypeError(str(err)) from None
 
-OPTION_HELP = {
-    "foot_reference": "reference of the foot angle q2 (eq. 3.17 horizontal, Fig 3.8 vertical)",
-    "saddle_definition": "saddle height as vertical l_y (Table 4.1), hip to crank axis "
-                         "(hypotenuse) or hip to pedal surface at bottom dead centre "
-                         "(hip_to_pedal), both section 3.1.7",
-    "pedal_load": "horizontal pedal load F_R cos q1 (tangential) or M_BR(xdd + mu g) (propulsive)",
-    "travel_direction": "direction of travel: sign of the accelerating-frame term",
-    "knee_branch": "root of eq. 3.44",
-    "com_location": "segment centres of mass at mid-length or from the anthropometric table",
-    "anthropometry": "table of segment masses and radii of gyration (data/anthropometry.csv)",
-    "quadratic_constant": "printed model: constant term of the theta2 quadratic (3.40 or 3.39)",
-}
+def option_help(name: str) -> str:
+    """``--help`` of option ``name``: the option and each value in words
+    (:mod:`cyclimb.studies.option_words`)."""
+    values = ", ".join(f"{v} = {VALUE_WORDS[name][v]}" for v in OPTION_CHOICES[name])
+    return f"{OPTION_WORDS[name]}: {values}"
 
 
 def _default_text(name):
@@ -88,7 +82,7 @@ def add_model_arguments(p: argparse.ArgumentParser, *, conditions=True) -> None:
                         "(default: consistent)")
     for name, choices in OPTION_CHOICES.items():
         p.add_argument("--" + name.replace("_", "-"), dest=name, choices=choices, default=None,
-                       help=f"{OPTION_HELP[name]} ({_default_text(name)})")
+                       help=f"{option_help(name)} ({_default_text(name)})")
     try:
         rider, bike = thesis_rider(), thesis_bike()
     except ValueError as err:  # a bad data table: reported by main() as one line

@@ -1,19 +1,18 @@
-"""The model's options and readings in words, for every page, caption and control a reader sees.
+"""The model's options and readings in words, for every page and caption a reader sees.
 
-One place maps each option of :data:`cyclimb.model.params.OPTION_CHOICES` (and each value
-the printed equations fix, :data:`~cyclimb.model.params.PRINTED_FIXED`) to the words the
-thesis would use, with the section or equation it comes from: ``saddle_definition =
-hip_to_pedal`` is "hip to pedal surface (section 3.1.7)". The code names stay what the
-command line, the configuration and the tables use; prose uses these words.
-
-It sits in the report layer, which may not import the model: the report and the app
-(the explorer's controls) read the same words, and changing a word reruns only the
-report, never a sweep. ``tests/report/test_labels.py`` checks that its options and values
-are exactly those of ``cyclimb.model.params``.
+The words themselves are :mod:`cyclimb.studies.option_words` (one vocabulary for the
+report, the command line, ``cyclimb fit`` and the explorer): each option of
+:data:`cyclimb.model.params.OPTION_CHOICES` (and each value the printed equations fix,
+:data:`~cyclimb.model.params.PRINTED_FIXED`) in the words the thesis would use, with the
+section or equation it comes from: ``saddle_definition = hip_to_pedal`` is "hip to pedal
+surface (section 3.1.7)". The code names stay what the command line, the configuration and
+the tables use; prose uses these words. That module is plain data, the one study module the
+report may import (pyproject.toml, the forbidden contract's ``ignore_imports``): changing a
+word reruns only what shows it, never a sweep.
 
 `code_identifiers` lists the names a reader should never meet in prose (the option names,
 the option values that are not plain words, the field names of a reading label such as
-``saddle_pct``), generated from the option names and values here; the report's text test
+``saddle_pct``), generated from the option names and values; the report's text test
 reads it. `plain` rewrites a text's code names in words.
 """
 
@@ -21,62 +20,11 @@ from __future__ import annotations
 
 import re
 
-#: Each option in words (a noun phrase, lower case).
-OPTION_WORDS: dict[str, str] = {
-    "foot_reference": "foot-angle reference",
-    "saddle_definition": "saddle-height definition",
-    "pedal_load": "horizontal pedal load",
-    "travel_direction": "direction of travel",
-    "knee_branch": "knee position",
-    "com_location": "segment centres of mass",
-    "anthropometry": "segment data",
-    "quadratic_constant": "constant of the thigh-angle quadratic",
-}
+from cyclimb.studies.option_words import OPTION_WORDS, SADDLE_SHORT, VALUE_WORDS
 
-#: Each option value in words, with the thesis section or equation it rests on.
-VALUE_WORDS: dict[str, dict[str, str]] = {
-    "foot_reference": {
-        "horizontal": "foot angle from the horizontal (eq. 3.17)",
-        "vertical": "foot angle from the vertical (Fig 3.8)",
-    },
-    "saddle_definition": {
-        "vertical": "vertical hip height (Table 4.1)",
-        "hypotenuse": "hip to crank axis (section 3.1.7)",
-        "hip_to_pedal": "hip to pedal surface (section 3.1.7)",
-    },
-    "pedal_load": {
-        "tangential": "pedal force tangent to the crank (eqs 3.1-3.2)",
-        "propulsive": "propulsive load (eq. 3.15)",
-        "as_printed": "pedal load as printed (eqs 3.96, 3.104)",
-    },
-    "travel_direction": {
-        "+x": "travel forwards, towards +x (section 1.6)",
-        "-x": "travel backwards, towards -x (eqs 3.91b-3.93b)",
-    },
-    "knee_branch": {
-        "plus": "knee in front of the hip-ankle line (+ root of eq. 3.44)",
-        "minus": "knee behind the hip-ankle line (- root of eq. 3.44)",
-    },
-    "com_location": {
-        "midpoint": "centres of mass at mid-segment (assumption v)",
-        "anthropometric": "centres of mass from the segment data",
-    },
-    "anthropometry": {
-        "winter2009": "segment data of Winter (2009)",
-        "deleva1996_male": "segment data of de Leva (1996, male)",
-    },
-    "quadratic_constant": {
-        "eq3.40": "constant of eq. 3.40",
-        "eq3.39": "constant of eq. 3.39",
-    },
-}
-
-#: Short names of the saddle-height definitions, for table cells and legends.
-SADDLE_SHORT: dict[str, str] = {
-    "vertical": "vertical hip height",
-    "hypotenuse": "hip to crank axis",
-    "hip_to_pedal": "hip to pedal surface",
-}
+__all__ = ["OPTION_WORDS", "READING_FIELDS", "SADDLE_SHORT", "VALUE_WORDS", "code_identifiers",
+           "identifier_words", "option_words", "options_words", "plain", "reading_words",
+           "short_words", "value_words"]
 
 #: Field names of a reading label (``"saddle_definition=vertical; saddle_pct=100"``).
 READING_FIELDS: dict[str, str] = {"saddle_pct": "saddle height"}

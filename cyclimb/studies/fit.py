@@ -34,6 +34,7 @@ from cyclimb import model as model_mod
 from cyclimb.model import params, reach
 from cyclimb.model.params import MODELS, Options, thesis_bike, thesis_rider, with_values
 from cyclimb.model.readings import GEOMETRY_OPTIONS
+from cyclimb.studies.option_words import VALUE_WORDS
 
 USES = ("recreation", "rehabilitation", "competition")
 DISCLAIMER = ("cyclimb is a research model of one planar leg (thesis chapter 3), not a clinical "
@@ -166,12 +167,6 @@ def _overlap(a, b):
 INSEAM_TOLERANCE = 0.15
 #: Knee-flexion rules shown in the summary (the full matrix shows every rule).
 SUMMARY_FLEXION_RULES = ("knee_flexion_holmes1994", "knee_flexion_bini2011")
-#: How the summary names a reading of saddle height (the thesis's words and section).
-READING_WORDS = {
-    "vertical": "the vertical hip to crank-axis distance, Table 4.1",
-    "hypotenuse": "the straight hip to crank-axis line, section 3.1.7",
-    "hip_to_pedal": "hip to pedal surface with the crank at 6 o'clock, section 3.1.7",
-}
 #: How the summary names an inseam rule.
 INSEAM_RULE_WORDS = {
     "inseam_lemond1987": "LeMond (0.883 x inseam, bottom-bracket centre to saddle top)",
@@ -453,7 +448,7 @@ def _summary_lines(result) -> list[str]:
         reach_pct = ", ".join(f"{a:.2f}-{b:.2f} %" for a, b in m["reachable_pct"])
         top = m["reachable_pct"][-1][1] if m["reachable_pct"] else None
         lines += ["", f"  {m['model'].capitalize()} model; its default reading of saddle height: "
-                      f"{READING_WORDS[m['saddle_definition']]}",
+                      f"{VALUE_WORDS['saddle_definition'][m['saddle_definition']]}",
                   f"    {'the leg reaches the pedal all round':<50}{reach_mm} "
                   f"({reach_pct} of L)"]
         groups = {}
