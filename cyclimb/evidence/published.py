@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from cyclimb.io import data_dir
+from cyclimb.io import data_dir, published_values
 
 COLUMNS = ("id", "source", "source_url", "quote", "quote_status", "conditions", "quantity",
            "model_quantity", "joint_group", "value", "value_low", "value_high", "unit", "rule",
@@ -105,10 +105,10 @@ def parse_rule(text: str) -> Rule:
 
 
 
-def _read_table(path: Path, columns):
-    """The table as text cells, and ``fail(i, col, problem)``, which makes the error naming
-    the file, row (1 = header), id and column; raises if a column is missing."""
-    df = pd.read_csv(path, dtype=str, keep_default_na=False)
+def _read_table(df: pd.DataFrame, path: Path, columns):
+    """The table ``df`` (text cells, read from ``path``), and ``fail(i, col, problem)``, which
+    makes the error naming the file, row (1 = header), id and column; raises if a column is
+    missing."""
     missing = [c for c in columns if c not in df.columns]
     if missing:
         raise PublishedValuesError(f"{path.name}: missing column(s) {missing}")
@@ -130,8 +130,8 @@ def load_published(path: str | Path | None = None) -> pd.DataFrame:
         one of the two allowed forms, an unparsable rule, a non-numeric number, a
         duplicate id, or a value outside [value_low, value_high].
     """
-    path = Path(path) if path is not None else data_dir() / "published_values.csv"
-    df, fail = _read_table(path, COLUMNS)
+    path = published_values.path_of(path)
+    df, fail = _read_table(published_values.read_cells(path), path, COLUMNS)
 
     for i, rec in enumerate(df.to_dict(orient="records")):
         for col in REQUIRED:
@@ -147,7 +147,7 @@ def load_published(path: str | Path | None = None) -> pd.DataFrame:
             parse_rule(rec["rule"])
         except ValueError as err:
             raise fail(i, "rule", str(err)) from None
-        for col in ("value", "value_low", "value_high", "model_power_W", "model_cadence_rpm"):
+        for col in published_values.NUMBER_COLUMNS:
             if rec[col].strip():
                 try:
                     float(rec[col])
@@ -156,8 +156,7 @@ def load_published(path: str | Path | None = None) -> pd.DataFrame:
     if df["id"].duplicated().any():
         dup = df["id"][df["id"].duplicated()].iloc[0]
         raise PublishedValuesError(f"{path.name}: duplicate id {dup!r}")
-    for col in ("value", "value_low", "value_high", "model_power_W", "model_cadence_rpm"):
-        df[col] = pd.to_numeric(df[col].replace("", np.nan))
+    df = published_values.with_numbers(df)
     df["value_low"] = df["value_low"].fillna(df["value"])
     df["value_high"] = df["value_high"].fillna(df["value"])
     bad = ~((df["value_low"] <= df["value"]) & (df["value"] <= df["value_high"]))
@@ -298,7 +297,8 @@ def load_protocol(path: str | Path | None = None,
         the power, or ids that are not exactly those of ``published`` (when given).
     """
     path = Path(path) if path is not None else data_dir() / "validation_protocol.csv"
-    df, fail = _read_table(path, PROTOCOL_COLUMNS)
+    df, fail = _read_table(pd.read_csv(path, dtype=str, keep_default_na=False), path,
+                           PROTOCOL_COLUMNS)
 
     for i, rec in enumerate(df.to_dict(orient="records")):
         for col in PROTOCOL_COLUMNS:

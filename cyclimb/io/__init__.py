@@ -4,6 +4,8 @@
   sha256, write-then-rename (:func:`atomic_path`) and tidy CSV output.
 - :mod:`cyclimb.io.external`: the measured pedalling data, fetched from their pinned
   public addresses (or a local mirror) with sha256 checks.
+- :mod:`cyclimb.io.published_values`: ``data/published_values.csv``, read for the study and
+  the evidence alike.
 - :mod:`cyclimb.io.json_schema`: JSON-schema validators (config, reference curves),
   loaded without jsonschema's slow optional "iri" checker.
 

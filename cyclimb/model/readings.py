@@ -49,8 +49,9 @@ def coverage_pct(rng: ReachRange, low: float, high: float) -> float:
 
 
 @dataclass(frozen=True)
-class Reading:
-    """One combination of geometric options with its reach and rank."""
+class RankedReading:
+    """One combination of geometric options with its reach and rank (DEFAULT_RULE steps
+    2-3)."""
 
     options: Options
     reach: ReachRange
@@ -62,7 +63,7 @@ def _literal_rank(opts: Options, names) -> tuple[int, ...]:
     return tuple(LITERAL_ORDER[n].index(getattr(opts, n)) for n in names if n in LITERAL_ORDER)
 
 
-def ranked_readings(model: str, *, n_angles: int = 72) -> list[Reading]:
+def ranked_readings(model: str, *, n_angles: int = 72) -> list[RankedReading]:
     """Every geometric reading of ``model``, best first by steps 2-3 of DEFAULT_RULE.
 
     Coverage is compared at 0.01 % (the precision of the reach table); equal coverage and
@@ -73,7 +74,8 @@ def ranked_readings(model: str, *, n_angles: int = 72) -> list[Reading]:
     out = []
     for opts in option_grid(model, names):
         rng = reachable_saddle(model, opts, n_angles=n_angles)
-        out.append(Reading(opts, rng, coverage_pct(rng, low, high), _literal_rank(opts, names)))
+        out.append(RankedReading(opts, rng, coverage_pct(rng, low, high),
+                                 _literal_rank(opts, names)))
     return sorted(out, key=lambda r: (-round(r.coverage_pct, 2), r.literal_rank))
 
 

@@ -39,6 +39,7 @@ from cyclimb.model import kinematics
 from cyclimb.model.params import Options, rpm_to_rad_s, thesis_bike, thesis_rider
 from cyclimb.model.power import crank_power_at
 from cyclimb.model.solver import JOINTS, Result, geometry, solve
+from cyclimb.studies.measured_data import fetch_data_set
 
 TWO_PI = 2.0 * np.pi
 
@@ -384,7 +385,8 @@ def measured_study(mirror, *, saddle_pct, kautz_cadence_rpm, kautz_cadence_sourc
 
     Runs: the thesis 500 N at 64 rpm; Park & Caldwell at their 31.35 rpm and at 64 rpm,
     with each pedal-angle offset; Kautz low/high at ``kautz_cadence_rpm`` with the
-    rigid-foot and the level-pedal rule. Unavailable data (offline, no mirror) are skipped.
+    rigid-foot and the level-pedal rule. Unavailable data (offline, no mirror) are skipped
+    (:func:`cyclimb.studies.measured_data.fetch_data_set`).
 
     Returns
     -------
@@ -392,30 +394,25 @@ def measured_study(mirror, *, saddle_pct, kautz_cadence_rpm, kautz_cadence_sourc
         Tidy moments (``load`` column added), :func:`peak_table` rows with the load's mean
         crank power, and one row per data set: ``check, status, reason``.
     """
-    from cyclimb.io import external
-
-    mirror = external.resolve_mirror(mirror)  # "" or None: $CYCLIMB_EXTERNAL_MIRROR or download
     runs, status = [(thesis_load(), 64.0, 0.0)], []
-    try:
-        park = park_caldwell_load(external.load_park_caldwell(
-            external.fetch("park_caldwell_mat", mirror=mirror)))
+    frame, why = fetch_data_set("park_caldwell", mirror)
+    if frame is None:
+        status.append(("measured_park_caldwell", "skipped", why))
+    else:
+        park = park_caldwell_load(frame)
         runs += [(park, rpm, off) for rpm in (park.cadence_rpm, 64.0) for off in park_offsets_deg]
-        kept = park_caldwell_load(external.load_park_caldwell(
-            external.fetch("park_caldwell_mat", mirror=mirror)), seam="keep")
+        kept = park_caldwell_load(frame, seam="keep")
         runs += [(kept, rpm, 0.0) for rpm in (park.cadence_rpm, 64.0)]
         status.append(("measured_park_caldwell", "ok", park.cadence_source))
-    except (external.ExternalDataUnavailable, external.ChecksumError, OSError) as err:
-        status.append(("measured_park_caldwell", "skipped", str(err)))
-    try:
-        table = external.load_kautz(external.fetch("kautz1991_normal", mirror=mirror),
-                                    external.fetch("kautz1991_tangential", mirror=mirror))
+    table, why = fetch_data_set("kautz", mirror)
+    if table is None:
+        status.append(("measured_kautz", "skipped", why))
+    else:
         runs += [(kautz_load(table, group=g, cadence_rpm=kautz_cadence_rpm, pedal_rule=rule,
                              cadence_source=kautz_cadence_source), kautz_cadence_rpm, 0.0)
                  for g in ("low", "high") for rule in ("rigid_foot", "level")]
         status.append(("measured_kautz", "ok", f"cadence: {kautz_cadence_source}; no pedal "
                        f"angle: thesis foot constraint (eq. 3.72)"))
-    except (external.ExternalDataUnavailable, external.ChecksumError, OSError) as err:
-        status.append(("measured_kautz", "skipped", str(err)))
     profiles, peaks = [], []
     for load, rpm, off in runs:
         label = load.label + (f"_offset{off:g}deg" if load.alpha is not None else "")

@@ -1,240 +1,43 @@
-"""Model values for the published values of ``data/published_values.csv`` (issue 16).
+"""Model values for the published values of ``data/published_values.csv``.
 
-Every published value is computed under each load the model can take and each saddle and
-foot reading, as tidy tables (verdicts are :mod:`cyclimb.evidence.published`'s job):
-
-- loads: ``thesis_500N`` (F_R = 500 N tangent to the crank, Table 4.1 row 11, eq. 3.1, at
-  the study's cadence: fixed-cadence rows only), ``thesis`` (the same shape scaled to the
-  study's power), and the measured shapes ``park_caldwell``, ``kautz_low``, ``kautz_high``
-  scaled to the study's power at the study's cadence (:mod:`cyclimb.studies.scaled_loads`);
-- readings: foot reference (vertical, Fig 3.8; horizontal, eq. 3.17) x saddle definition
-  (vertical l_y, hypotenuse), each at a saddle height the linkage reaches, with the knee on
-  the crank-axis side of the hip-ankle line (``knee_branch='plus'`` for the vertical foot,
-  ``'minus'`` for the horizontal one at the Table 4.1 geometry, found by
-  :func:`cyclimb.model.crank_side_branch`).
-
-The measured data's own cadence and power, before scaling (``published_loads.csv``):
-Park & Caldwell: 60 / 1.914 s = 31.35 rpm (tFinal of the source code that uses the data);
-no power is stated in the data or the sources available here. Kautz et al. (1991): the
-abstract says "constant cadence" without a value and gives the workloads only as "similar
-to an easy training ride" and "similar to a 40-km competition". The mean crank power each
-shape delivers at its own (or assumed) cadence is computed and listed, not assumed.
+Every published value is computed under each load the model can take
+(:mod:`cyclimb.studies.published_loads`) and each saddle and foot reading
+(:mod:`cyclimb.studies.published_readings`), as tidy tables (verdicts are
+:mod:`cyclimb.evidence.published`'s job): optimum cadences against mean crank power and the
+powers at which they cross the published cadences (:func:`optimum_cadence_map`,
+:func:`band_powers`), the crank length and cadence minimising the summed averages, and
+at fixed cadence the work and peak powers per muscle group and the knee's flexor onset
+(:mod:`cyclimb.studies.joint_power`).
 
 The printed model takes only the thesis load (its equations fix the pedal load) and has no
 consistent power balance (E-BAL): for it only the cadence and crank-length optima are
 computed (:func:`cyclimb.studies.constant_power.constant_power_curves`, ``power_load=
 'force_balance'``); the work and moment-direction rows are ``not computed``.
 
-:func:`run` makes every table; the pipeline step ``python -m cyclimb.app.pipeline published``
-(rule ``published_study``) writes them.
+:func:`run` makes every table; the pipeline's ``published`` step (rule ``published_study``)
+writes them.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 import pandas as pd
 
-from cyclimb.io import external
-from cyclimb.model import JOINTS, crank_side_branch, geometry
-from cyclimb.model.params import Options, thesis_bike, thesis_rider, with_values
-from cyclimb.model.power import facing, joint_powers
-from cyclimb.model.reach import hip_height
-from cyclimb.model.solver import reachable_saddle
-from cyclimb.studies import constant_power, joint_power, measured, sweeps
-from cyclimb.studies.scaled_loads import (
-    force_scale,
-    load_family,
-    scaled_load,
-    shape_power,
-)
+from cyclimb.io import published_values
+from cyclimb.model import JOINTS
+from cyclimb.model.params import thesis_bike, with_values
+from cyclimb.model.power import joint_powers
+from cyclimb.studies import constant_power, joint_power, sweeps
+from cyclimb.studies.published_loads import LoadSpec, loads_table, study_loads
+from cyclimb.studies.published_readings import SaddleFootReading, readings, readings_table
+from cyclimb.studies.scaled_loads import force_scale, load_family, scaled_load
 
 #: P_ref: mean crank power of 500 N tangent to a 0.17 m crank at 64 rpm [W] (569.7 W).
 P_REF = constant_power.reference_power()
 COST_JOINTS = (*JOINTS, "sum")
 
 
-@dataclass(frozen=True)
-class Reading:
-    """One saddle and foot reading.
-
-    Attributes
-    ----------
-    foot_reference : {'vertical', 'horizontal'}
-    saddle_definition : {'vertical', 'hypotenuse', 'hip_to_pedal'}
-    saddle_pct : float
-        Saddle height computed [% of l_f + l_s + l_t].
-    knee_branch : {'plus', 'minus'}
-    saddle_requested_pct : float
-        The height asked for [%]; ``saddle_pct`` is the nearest one the linkage closes at
-        (:meth:`cyclimb.model.reach.ReachRange.nearest`), equal where it closes.
-    """
-
-    foot_reference: str
-    saddle_definition: str
-    saddle_pct: float
-    knee_branch: str
-    saddle_requested_pct: float = np.nan
-
-    @property
-    def label(self) -> str:
-        return (f"foot {self.foot_reference}, saddle {self.saddle_definition} "
-                f"{self.saddle_pct:g} %")
-
-    def options(self, model="consistent") -> Options:
-        if model == "printed":  # the printed equations fix the foot reference (horizontal)
-            return Options(saddle_definition=self.saddle_definition,
-                           knee_branch=self.knee_branch)
-        return Options(foot_reference=self.foot_reference,
-                       saddle_definition=self.saddle_definition, knee_branch=self.knee_branch)
-
-
-def readings(model, specs, *, rider=None, bike=None) -> list[Reading]:
-    """Readings from config entries ``{foot_reference, saddle_definition, saddle_pct}``.
-
-    A height the linkage does not close at is computed at the nearest one it closes at
-    (0.1 % grid; e.g. 100 % -> 99.4 % with the hip-to-pedal saddle, erratum E-REACH).
-    consistent: knee branch on the crank side (:func:`cyclimb.model.crank_side_branch`).
-    printed: only entries with the horizontal foot (fixed by its equations), with its
-    default branch.
-
-    Raises
-    ------
-    ValueError
-        If the linkage closes at no height under an entry's reading.
-    """
-    out = []
-    for s in specs:
-        if model == "printed" and s["foot_reference"] != "horizontal":
-            continue
-        opts = (Options(saddle_definition=s["saddle_definition"]) if model == "printed" else
-                Options(foot_reference=s["foot_reference"],
-                        saddle_definition=s["saddle_definition"])).resolve(model)
-        asked = float(s["saddle_pct"])
-        pct = reachable_saddle(model, opts, rider, bike).nearest(asked)
-        if not np.isfinite(pct):
-            raise ValueError(f"published.readings: the {model} linkage closes at no saddle "
-                             f"height with foot {s['foot_reference']}, saddle "
-                             f"{s['saddle_definition']}")
-        if model == "printed":
-            branch = Options().resolve("printed").knee_branch
-        else:
-            branch = crank_side_branch(pct, foot_reference=s["foot_reference"],
-                                       saddle_definition=s["saddle_definition"],
-                                       rider=rider, bike=bike)
-        out.append(Reading(s["foot_reference"], s["saddle_definition"], pct, branch, asked))
-    return out
-
-
-@dataclass(frozen=True)
-class LoadSpec:
-    """A load shape with where its own cadence and power come from.
-
-    Attributes
-    ----------
-    label : str
-    load : MeasuredLoad
-    scaled : bool
-        True: scaled to the study's power; False: taken as specified (thesis 500 N).
-    own_cadence_rpm : float
-        The data's own cadence [rpm] (NaN if not stated).
-    own_cadence_source, own_power_source : str
-    """
-
-    label: str
-    load: measured.MeasuredLoad
-    scaled: bool
-    own_cadence_rpm: float
-    own_cadence_source: str
-    own_power_source: str
-
-
-def study_loads(model, mirror, *, kautz_cadence_rpm=64.0, include_measured=True):
-    """The loads of the study and one ``check, status, reason`` row per external data set.
-
-    ``mirror``: external-data folder (``None`` or ``''``: ``$CYCLIMB_EXTERNAL_MIRROR``, else
-    download; :func:`cyclimb.io.external.resolve_mirror`, :func:`cyclimb.io.external.fetch`);
-    ``include_measured=False`` gives the thesis loads only.
-    """
-    mirror = external.resolve_mirror(mirror)
-    thesis = measured.thesis_load()
-    specs = [LoadSpec("thesis_500N", thesis, False, 64.0, "section 4.5 (64 rpm)",
-                      "500 N x 0.17 m x 64 rpm = 569.7 W (Table 4.1 rows 3 and 11)"),
-             LoadSpec("thesis", thesis, True, 64.0, "section 4.5 (64 rpm)",
-                      "as thesis_500N, then scaled")]
-    status = []
-    if model != "consistent" or not include_measured:
-        return specs, status
-    try:
-        park = measured.park_caldwell_load(external.load_park_caldwell(
-            external.fetch("park_caldwell_mat", mirror=mirror)))
-        specs.append(LoadSpec("park_caldwell", park, True, park.cadence_rpm, park.cadence_source,
-                              "not stated in the data or in the sources available here"))
-        status.append(("published_park_caldwell", "ok", park.cadence_source))
-    except (external.ExternalDataUnavailable, external.ChecksumError, OSError) as err:
-        status.append(("published_park_caldwell", "skipped", str(err)))
-    try:
-        table = external.load_kautz(external.fetch("kautz1991_normal", mirror=mirror),
-                                    external.fetch("kautz1991_tangential", mirror=mirror))
-        for g, words in (("low", "similar to an easy training ride"),
-                         ("high", "similar to a 40-km competition")):
-            load = measured.kautz_load(table, group=g, cadence_rpm=kautz_cadence_rpm,
-                                       cadence_source="not stated (abstract: 'constant cadence')")
-            specs.append(LoadSpec(f"kautz_{g}", load, True, np.nan,
-                                  "not stated (abstract: 'rode at constant cadence')",
-                                  f"not stated (abstract: workload '{words}')"))
-        status.append(("published_kautz", "ok", "cadence and power not stated in the abstract"))
-    except (external.ExternalDataUnavailable, external.ChecksumError, OSError) as err:
-        status.append(("published_kautz", "skipped", str(err)))
-    return specs, status
-
-
-def loads_table(specs, *, kautz_cadence_rpm=64.0) -> pd.DataFrame:
-    """Own cadence and power of each load before scaling, and its computed mean power."""
-    rows = []
-    for s in specs:
-        rpm = s.own_cadence_rpm if np.isfinite(s.own_cadence_rpm) else kautz_cadence_rpm
-        rows.append({"load": s.label, "scaled_to_study_power": s.scaled,
-                     "own_cadence_rpm": s.own_cadence_rpm,
-                     "own_cadence_source": s.own_cadence_source,
-                     "own_power_source": s.own_power_source,
-                     "power_computed_at_rpm": rpm,
-                     "mean_crank_power_computed_W": float(shape_power(s.load, rpm)),
-                     "power_computed_note": (
-                         "mean of F_on_pedal . v_P over 72 angles, one leg, consistent defaults, "
-                         + ("at the load's own cadence" if np.isfinite(s.own_cadence_rpm) else
-                            f"at {rpm:g} rpm (the thesis's 64 rpm: the source states no "
-                            f"cadence)"))})
-    return pd.DataFrame(rows)
-
-
-def readings_table(model, rs, *, rider=None, bike=None) -> pd.DataFrame:
-    """Each reading's options, hip height and the direction the rider faces."""
-    rider = rider or thesis_rider()
-    bike = bike or thesis_bike()
-    rows = []
-    for r in rs:
-        opts = r.options(model).resolve(model)
-        seg = geometry(rider, bike, opts)
-        l_y = float(hip_height(r.saddle_pct, L=seg.L, l_x=bike.l_x, l_c=bike.l_c,
-                               saddle_definition=r.saddle_definition))
-        row = {"model": model, "reading": r.label, "foot_reference": opts.foot_reference,
-               "saddle_definition": r.saddle_definition, "saddle_pct": r.saddle_pct,
-               "knee_branch": opts.knee_branch, "hip_height_m": l_y,
-               "hip_height_over_L": l_y / float(seg.L)}
-        if model == "consistent":
-            st = joint_power.leg(measured.thesis_load(), saddle_pct=r.saddle_pct, rpm=64.0,
-                                 options=r.options(model), rider=rider, bike=bike)
-            f = float(facing(st.linkage))
-            row.update(reachable=bool(st.reachable), rider_faces="+x" if f > 0 else "-x",
-                       pedalling="forward" if f > 0 else "backward (crank clockwise from +y, "
-                       "the rider facing -x)")
-        rows.append(row)
-    return pd.DataFrame(rows)
-
-
-def cadence_averages(model, spec: LoadSpec, reading: Reading, *, power, rpm, bike=None,
+def cadence_averages(model, spec: LoadSpec, reading: SaddleFootReading, *, power, rpm, bike=None,
                      n_angles=72, cache=None) -> dict:
     """Thesis averages [N m] over ``rpm`` at mean crank power ``power``, per joint and sum.
 
@@ -262,7 +65,7 @@ def cadence_averages(model, spec: LoadSpec, reading: Reading, *, power, rpm, bik
     return out
 
 
-def _reading_cols(model, r: Reading, spec: LoadSpec):
+def _reading_cols(model, r: SaddleFootReading, spec: LoadSpec):
     return {"model": model, "load": spec.label, "reading": r.label,
             "foot_reference": r.foot_reference, "saddle_definition": r.saddle_definition,
             "saddle_pct": r.saddle_pct, "saddle_requested_pct": r.saddle_requested_pct,
@@ -369,7 +172,8 @@ def model_values(model, published: pd.DataFrame, specs, rs, *, rpm, crank_length
                  n_angles=72, n_angles_work=360, unstated_powers=(), cache=None) -> pd.DataFrame:
     """One model value per published id, applicable load, reading and power.
 
-    ``published``: :func:`read_rows` (or :func:`cyclimb.evidence.published.load_published`).
+    ``published``: the rows of ``data/published_values.csv`` with their numbers
+    (:func:`cyclimb.io.published_values.with_numbers`).
     Optimum rows use the scaled loads at the powers of :func:`study_powers` (column
     ``power_role``); fixed-cadence rows also use ``thesis_500N`` unscaled. ``location``
     tells where an optimum is (``interior``, ``lower_bound``, ``upper_bound``); ``reason``
@@ -479,19 +283,6 @@ def work_table(model, specs, rs, *, power_W, rpm, n_angles=360) -> pd.DataFrame:
     return out[first + [c for c in out.columns if c not in first]]
 
 
-def read_rows(path) -> pd.DataFrame:
-    """The columns of ``published_values.csv`` the model needs.
-
-    The file's checks are :func:`cyclimb.evidence.published.load_published` (evidence, a
-    layer above: run by the validation notebook and the tests).
-    """
-    df = pd.read_csv(path, dtype=str, keep_default_na=False)
-    out = df[["id", "model_quantity", "joint_group"]].copy()
-    for col in ("model_power_W", "model_cadence_rpm"):
-        out[col] = pd.to_numeric(df[col].replace("", np.nan))
-    return out
-
-
 def grid(spec) -> np.ndarray:
     """Values ``start..stop`` inclusive in steps of ``step`` (a config grid, read by name)."""
     return sweeps.grid(start=spec["start"], stop=spec["stop"], step=spec["step"])
@@ -504,7 +295,8 @@ def run(model, settings: dict, *, published_csv, mirror="", n_angles=72) -> dict
     specs, status = study_loads(model, mirror, kautz_cadence_rpm=settings["kautz_cadence_rpm"])
     rs = readings(model, settings["readings"])
     cache = {}
-    values = model_values(model, read_rows(published_csv), specs, rs, rpm=rpm,
+    published = published_values.with_numbers(published_values.read_cells(published_csv))
+    values = model_values(model, published, specs, rs, rpm=rpm,
                           crank_lengths_m=grid(settings["crank_length_mm"]) / 1e3,
                           n_angles=n_angles, n_angles_work=settings["n_angles_work"],
                           unstated_powers=grid(settings["unstated_power_W"]), cache=cache)

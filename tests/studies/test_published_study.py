@@ -4,8 +4,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from cyclimb.io import data_dir
+from cyclimb.io import published_values
 from cyclimb.model import crank_side_branch
+from cyclimb.studies import published_loads as pl
+from cyclimb.studies import published_readings as pr
 from cyclimb.studies import published_study as ps
 
 HORIZONTAL_HALF_L = {"foot_reference": "horizontal", "saddle_definition": "vertical",
@@ -18,13 +20,13 @@ HORIZONTAL_HALF_L = {"foot_reference": "horizontal", "saddle_definition": "verti
 def test_crank_side_branch(foot, pct, branch):
     got = crank_side_branch(pct, foot_reference=foot, saddle_definition="vertical")
     assert got == branch
-    (r,) = ps.readings("consistent", [{"foot_reference": foot, "saddle_definition": "vertical",
+    (r,) = pr.readings("consistent", [{"foot_reference": foot, "saddle_definition": "vertical",
                                        "saddle_pct": pct}])
     assert r.knee_branch == branch
 
 
 def _thesis_specs(model="consistent"):
-    specs, status = ps.study_loads(model, mirror=None, include_measured=False)
+    specs, status = pl.study_loads(model, mirror=None, include_measured=False)
     assert status == [] and [s.label for s in specs] == ["thesis_500N", "thesis"]
     return specs
 
@@ -34,7 +36,7 @@ def test_issue_11_independent_implementation():
     # the hip-ankle line and the hip at half L, an independent implementation finds the knee
     # and hip minima at 87/72, 106/90 and 120/103 rpm at 100, 200 and 300 W (one leg, the
     # thesis load F_R = P / (l_c q1_d)). It reports whole rpm: +-1 rpm.
-    rs = ps.readings("consistent", [HORIZONTAL_HALF_L])
+    rs = pr.readings("consistent", [HORIZONTAL_HALF_L])
     specs = [s for s in _thesis_specs() if s.label == "thesis"]
     m = ps.optimum_cadence_map("consistent", specs, rs, powers=[100.0, 200.0, 300.0],
                                rpm=np.arange(40.0, 161.0, 1.0))
@@ -58,10 +60,10 @@ def test_band_powers_interpolates_the_crossing():
 
 
 def test_model_values_rows_and_loads():
-    pub = ps.read_rows(data_dir() / "published_values.csv")
+    pub = published_values.with_numbers(published_values.read_cells())
     pub = pub[pub["id"].isin(["macintosh_2000_100W", "ericson_1986_share_knee_extensor",
                               "gregor_1985_knee_flexor_onset"])]
-    rs = ps.readings("consistent", [{"foot_reference": "vertical",
+    rs = pr.readings("consistent", [{"foot_reference": "vertical",
                                      "saddle_definition": "vertical", "saddle_pct": 75.0}])
     mv = ps.model_values("consistent", pub, _thesis_specs(), rs,
                          rpm=np.arange(40.0, 161.0, 2.0), crank_lengths_m=[0.17],
@@ -78,9 +80,9 @@ def test_model_values_rows_and_loads():
 
 
 def test_printed_model_gives_reasons_not_numbers_for_joint_powers():
-    pub = ps.read_rows(data_dir() / "published_values.csv")
+    pub = published_values.with_numbers(published_values.read_cells())
     pub = pub[pub["id"].isin(["ericson_1986_share_knee_extensor"])]
-    rs = ps.readings("printed", [HORIZONTAL_HALF_L, {"foot_reference": "vertical",
+    rs = pr.readings("printed", [HORIZONTAL_HALF_L, {"foot_reference": "vertical",
                                                      "saddle_definition": "vertical",
                                                      "saddle_pct": 80.0}])
     assert len(rs) == 1  # the printed equations fix the foot reference (horizontal)
@@ -93,27 +95,27 @@ def test_knee_side_matches_the_facing_direction():
     # the rider faces +x for the Fig 3.8 foot (knee in front), -x for eq. 3.17's foot
     for spec in ({"foot_reference": "vertical", "saddle_definition": "vertical",
                   "saddle_pct": 80.0}, HORIZONTAL_HALF_L):
-        t = ps.readings_table("consistent", ps.readings("consistent", [spec]))
+        t = pr.readings_table("consistent", pr.readings("consistent", [spec]))
         assert t["rider_faces"].iloc[0] == ("+x" if spec["foot_reference"] == "vertical"
                                             else "-x")
 
 
 def test_unreachable_height_is_computed_at_the_nearest_one():
     # hip to pedal surface closes the Table 4.1 linkage up to 99.46 %: 100 % -> 99.4 %
-    (r,) = ps.readings("consistent", [{"foot_reference": "vertical",
+    (r,) = pr.readings("consistent", [{"foot_reference": "vertical",
                                        "saddle_definition": "hip_to_pedal",
                                        "saddle_pct": 100.0}])
     assert r.saddle_pct == pytest.approx(99.4) and r.saddle_requested_pct == 100.0
-    (r,) = ps.readings("consistent", [{"foot_reference": "vertical",
+    (r,) = pr.readings("consistent", [{"foot_reference": "vertical",
                                        "saddle_definition": "hip_to_pedal",
                                        "saddle_pct": 75.0}])
     assert r.saddle_pct == r.saddle_requested_pct == 75.0
 
 
 def test_unstated_power_is_computed_over_the_band_and_at_p_ref():
-    pub = ps.read_rows(data_dir() / "published_values.csv")
+    pub = published_values.with_numbers(published_values.read_cells())
     pub = pub[pub["id"].isin(["redfield_hull_1986_knee", "macintosh_2000_100W"])]
-    rs = ps.readings("consistent", [{"foot_reference": "vertical",
+    rs = pr.readings("consistent", [{"foot_reference": "vertical",
                                      "saddle_definition": "vertical", "saddle_pct": 75.0}])
     mv = ps.model_values("consistent", pub, _thesis_specs(), rs,
                          rpm=np.arange(40.0, 161.0, 2.0), crank_lengths_m=[0.17],
