@@ -8,7 +8,7 @@ import argparse
 import json
 import sys
 
-from cyclimb.studies import fit
+from cyclimb.studies import fit, fit_text
 
 
 def build_parser():
@@ -56,6 +56,6 @@ def main_fit(argv=None) -> int:
     if args.fmt == "json":
         text = json.dumps(result, indent=2, sort_keys=True, allow_nan=False) + "\n"
     else:
-        text = fit.render(result, all_readings=args.all_readings)
+        text = fit_text.render(result, all_readings=args.all_readings)
     sys.stdout.write(text)
     return 0
