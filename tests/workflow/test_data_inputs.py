@@ -56,7 +56,10 @@ READERS = {
     "data/table_summary_rows.csv": {"subjects", "report"},
     "data/external_sources.csv": {"measured_loads", "published_study", "constant_power",
                                   "report"},
-    "data/published_values.csv": {"published_study", "validation", "report"},
+    # the validation steps share one module (cyclimb.app.steps.validation), which imports
+    # the published study and its reader (cyclimb.io.published_values)
+    "data/published_values.csv": {"published_study", "constant_power", "measured_loads",
+                                  "validation", "report"},
     "data/validation_protocol.csv": {"validation", "report"},
     "data/uncertainty_inputs.csv": {"uq_chunk", "uq_merge", "uq_sobol", "uncertainty", "report"},
     "data/reference_curves/pending.csv": {"validation", "figure_index", *OVERLAYS},
