@@ -159,8 +159,8 @@ def study_powers(model, rec, unstated_powers) -> list[tuple[float, str]]:
 
     ``stated``: the row's ``model_power_W``. Where the source states none: ``band``, each
     power of ``unstated_powers`` (consistent model; the powers at which the row's rule
-    would pass or fail), and ``reference``, P_ref = 569.7 W (500 N at 64 rpm), the power
-    earlier versions fixed (sensitivity; the printed model only this one).
+    would pass or fail), and ``reference``, P_ref = 569.7 W (500 N at 64 rpm, the thesis
+    load's own power), as sensitivity (the printed model only this one).
     """
     if np.isfinite(rec["model_power_W"]):
         return [(float(rec["model_power_W"]), "stated")]

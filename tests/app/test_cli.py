@@ -69,3 +69,17 @@ def test_help_documents_units_and_defaults(capsys):
     for piece in ("[rpm]", "[m/s^2]", "[% of l_f+l_s+l_t]", "[N]", "default 64",
                   "consistent=vertical", "printed=fixed to horizontal"):
         assert piece in " ".join(text.split()), piece
+
+
+def test_help_names_each_option_value_in_the_shared_words(capsys, monkeypatch):
+    from cyclimb.model.params import OPTION_CHOICES
+    from cyclimb.studies.option_words import OPTION_WORDS, VALUE_WORDS
+
+    monkeypatch.setenv("COLUMNS", "1000")  # one line per option: no break inside a word
+    with pytest.raises(SystemExit):
+        main(["moments", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    for name, values in OPTION_CHOICES.items():
+        assert f"{OPTION_WORDS[name]}:" in text, name
+        for v in values:
+            assert f"{v} = {VALUE_WORDS[name][v]}" in text, (name, v)
