@@ -169,7 +169,7 @@ published:
   # (hypotenuse). Heights: the highest section-4.6 height the vertical-foot linkage reaches
   # (80 %; it reaches 82.89 %), and half L for the horizontal foot (issue 11: no section-4.6
   # height is reachable with it, max 54.82 %). The knee is put on the crank side of the
-  # hip-ankle line (cyclimb.studies.published_study.crank_side_branch).
+  # hip-ankle line (cyclimb.model.crank_side_branch).
   #
   # First: the primary reading of data/validation_protocol.csv, the consistent model's
   # default (foot from the vertical, Fig 3.8; saddle from the hip to the pedal surface,
