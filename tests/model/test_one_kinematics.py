@@ -20,19 +20,11 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
-import pytest
-
 ROOT = Path(__file__).resolve().parents[2]
 PACKAGE = ROOT / "cyclimb"
 MODEL_MODULES = ("cyclimb.model.kinematics", "cyclimb.model.mass_centres")
 ALLOWED = {"foot_angle"}
 LENGTHS = {"l_c", "l_f", "l_s", "l_t"}
-#: Modules still re-deriving, each with who removes it: the scan must still find something
-#: there (else drop the entry).
-PENDING = {
-    "cyclimb/app/explore.py": "the explorer's stick_points solves eq. 3.17 itself; it is to "
-                              "take cyclimb.model.pose (app/explore.py is being split)",
-}
 
 
 def _allowed(name: str) -> bool:
@@ -105,15 +97,9 @@ def _modules():
 
 
 def test_no_module_outside_the_model_computes_the_linkage():
-    found = {rel: v for rel, path in _modules() if rel not in PENDING
-             and (v := violations(path.read_text()))}
+    found = {rel: v for rel, path in _modules() if (v := violations(path.read_text()))}
     assert not found, ("outside cyclimb/model, take positions, velocities and crank power "
                        f"from the model's state, pose or power module: {found}")
-
-
-@pytest.mark.parametrize("rel", sorted(PENDING))
-def test_each_pending_module_still_needs_its_entry(rel):
-    assert violations((ROOT / rel).read_text()), f"{rel} no longer re-derives: drop it from PENDING"
 
 
 def test_a_rederived_pedal_velocity_is_found():
