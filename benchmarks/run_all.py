@@ -8,8 +8,8 @@ Sections (each one script in its own processes; ``benchmarks/README.md`` has the
 
 - ``kernel``: ``bench_model.py`` cases, ``solve``'s default kernel in the code of
   ``--baseline`` and of this checkout, plus this checkout's one-thread kernel, its averages
-  without profiles (``solve_reduced``) and the numpy reference; ns per crank-angle point and
-  peak memory at each size (10^6 in chunks of 2x10^4 conditions).
+  without profiles (``solve_reduced``) and the numpy reference (not at 10^6); ns per
+  crank-angle point and peak memory at each size (10^6 in chunks of 2x10^4 conditions).
 - ``uncertainty``: ``bench_uncertainty.py --baseline``: Monte Carlo and Sobol at each size.
 - ``pipeline``: ``bench_pipeline.py --baseline``: clean run, no-op, one-value change.
 - every other ``benchmarks/bench_*.py`` that takes ``--baseline`` and prints JSON with a
@@ -61,6 +61,8 @@ def kernel(before: Path, sizes, models) -> dict:
         for model in models:
             for n in sizes:
                 for engine in engines:
+                    if engine == "numpy" and n >= 1_000_000:
+                        continue  # the reference at 10^6 takes minutes: README's earlier value
                     env = dict(os.environ, PYTHONPATH=str(root))
                     out = subprocess.run([sys.executable, str(HERE / "bench_model.py"), "--case",
                                           engine, model, str(n), "--repeat", "2"],
