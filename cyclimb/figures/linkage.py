@@ -1,5 +1,6 @@
-"""Stick figure of the five-bar linkage and joint-moment curves (the explorer's axes and
-the frames of the one-revolution animation, :func:`cyclimb.app.explore.write_animation`).
+"""Stick figure of the five-bar linkage and joint-moment curves: the explorer's axes
+(:mod:`cyclimb.figures.explorer`) and the frames of the one-revolution animation
+(:func:`cyclimb.app.explore_animation.write_animation`).
 
 The stick figure joins the crank axis O, pedal P, ankle A, knee K and hip Hp of
 :func:`cyclimb.model.kinematics.linkage` (eq. 3.17): crank O-P (l_c), foot P-A (l_f), shank A-K
