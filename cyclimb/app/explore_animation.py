@@ -1,7 +1,8 @@
 """The animation of one revolution: ``python -m cyclimb.app.explore --out x.gif``.
 
-:func:`write_animation` writes the stick figure turning with the crank while the three
-moment curves trace alongside, as an animated GIF (the pipeline's
+:func:`write_animation` solves the revolution and writes the frames of
+:func:`cyclimb.figures.animation.revolution_animation` (the stick figure turning with the
+crank while the three moment curves trace alongside) as an animated GIF (the pipeline's
 ``figures/animation/linkage_<model>.gif``); :func:`main` is its command line.
 """
 
@@ -9,8 +10,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-
-import numpy as np
 
 from cyclimb import io
 from cyclimb import model as model_mod
@@ -31,18 +30,12 @@ def write_animation(state, path, *, n_frames=36, dpi=80, fps=12):
     Written under a temporary name and renamed.
     """
     import matplotlib.pyplot as plt
-    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.animation import PillowWriter
 
-    from cyclimb.figures.linkage import (
-        JOINTS,
-        explorer_figure,
-        move_stick_figure,
-        plot_moments,
-        plot_stick_figure,
-    )
-    from cyclimb.figures.style import not_reachable_panel
+    from cyclimb.figures.animation import revolution_animation
 
     view = update(state)
+    q1 = pts = result = None
     try:
         if not view.reachable:
             raise reach.SaddleHeightUnreachable(view.message or "no result")
@@ -53,61 +46,8 @@ def write_animation(state, path, *, n_frames=36, dpi=80, fps=12):
         message = None
     except reach.SaddleHeightUnreachable as err:
         message = str(err)
-    fig, axes = explorer_figure()
-    # Lines of the last fully drawn frame (stick figure; each joint's curve and dot), moved
-    # in place while the linkage stays closed: clearing and redrawing the axes for every
-    # frame made new ticks each time and took most of the animation's time.
-    live = {}
-
-    def title(deg):
-        axes[0].set_title(f"{state.model} model: {deg:.0f} deg", fontsize="small")
-
-    def redraw(i, deg, closed):
-        for ax in axes:
-            ax.clear()
-        plot_stick_figure(axes[0], pts[i] if closed else None, limb_length_m=view.limb_length_m,
-                          crank_radius_m=0.17,
-                          message=f"the linkage (eq. 3.17) cannot close at {deg:.0f} deg "
-                                  f"under the {state.model} model's options")
-        title(deg)
-        live.clear()
-        if closed:
-            live["stick"] = list(axes[0].lines)
-        for ax, joint in zip(axes[1:], JOINTS, strict=True):
-            plot_moments(ax, result, joint, components=False, upto=i)
-            if joint != "hip":
-                ax.set_xlabel("")
-            (dot,) = ax.plot(deg, np.ravel(getattr(result, joint).total)[i], "o", color="C3",
-                             ms=4)
-            live[joint] = (ax.lines[0], dot)
-        axes[1].set_title(f"{state.rpm:g} rpm, {state.accel:g} m/s^2, saddle "
-                          f"{state.saddle_pct:g} %", fontsize="small")
-
-    def frame(i):
-        if message is not None:
-            for ax in axes:
-                ax.clear()
-            not_reachable_panel(axes[0], message)
-            for ax in axes[1:]:
-                ax.set_axis_off()
-            return []
-        deg = np.degrees(q1[i])
-        closed = bool(np.all(np.isfinite(pts[i])))
-        if not (closed and "stick" in live):
-            redraw(i, deg, closed)
-            return []
-        move_stick_figure(live["stick"], pts[i])
-        title(deg)
-        x = np.degrees(q1[: i + 1])
-        for joint in JOINTS:
-            curve, dot = live[joint]
-            total = np.ravel(getattr(result, joint).total)
-            curve.set_data(x, total[: i + 1])
-            dot.set_data([deg], [total[i]])
-        return []
-
-    anim = FuncAnimation(fig, frame, frames=1 if message else n_frames, blit=False,
-                         repeat=False)
+    fig, anim = revolution_animation(state, q1, pts, result, message,
+                                     limb_length_m=view.limb_length_m)
     try:
         with io.atomic_path(path, parents=True) as tmp:
             anim.save(tmp, writer=PillowWriter(fps=fps), dpi=dpi)

@@ -8,7 +8,7 @@
   multi-panel figures are in `cyclimb.figures.uncertainty` and `cyclimb.figures.subjects`.
 - `cyclimb.figures.linkage`: the stick figure of the five-bar linkage and the joint-moment
   curves; `cyclimb.figures.explorer`: the explorer's figure, built once and redrawn in
-  layers for each control change.
+  layers for each control change; `cyclimb.figures.animation`: its one-revolution frames.
 - `cyclimb.figures.style`: `save_figure` (byte-stable ``<id>.png``, and ``.pdf`` if asked),
   `crank_angle_axis`, and the placeholders `not_reachable_panel` and
   `pending_panel` that make a figure say on its face why it carries no curve.
