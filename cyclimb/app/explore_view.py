@@ -6,8 +6,8 @@ options) into a :class:`View`: the joint-moment curves with their components ove
 revolution (:func:`cyclimb.model.solver.solve`, solved for that one condition) and the
 joint positions at the chosen crank angle (:func:`cyclimb.model.pose.pose`, eq. 3.17), or
 a message saying why there are none. The controls' words (sliders, model, options) are
-here too: the widgets (:mod:`cyclimb.app.explore_widgets`) and the text under the figure
-read them.
+here too (the options' words are the shared ones of :mod:`cyclimb.studies.option_words`):
+the widgets (:mod:`cyclimb.app.explore_widgets`) and the text under the figure read them.
 """
 
 from __future__ import annotations
@@ -21,6 +21,7 @@ from cyclimb.model import reach
 from cyclimb.model.params import OPTION_CHOICES, Options, thesis_bike, thesis_rider, with_values
 from cyclimb.model.pose import pose
 from cyclimb.model.solver import Result
+from cyclimb.studies.option_words import OPTION_WORDS, VALUE_WORDS
 
 #: Slider ranges: Table 4.1 rows 5, 6, 12 widened to the model's allowed inputs
 #: (cyclimb.model.solver.CONDITION_RANGES, cyclimb.model.params.RANGES) where a student
@@ -37,47 +38,26 @@ SLIDERS = {
 #: The model control: each value in words.
 MODEL_WORDS = {"consistent": "consistent re-derivation", "printed": "equations as printed"}
 
-#: Each option the thesis leaves open, in words: (control label, {value: words}). The code
-#: names (``saddle_definition=hip_to_pedal``) are the controls' tooltips.
-OPTION_WORDS: dict[str, tuple[str, dict[str, str]]] = {
-    "foot_reference": ("foot angle measured from", {
-        "horizontal": "the horizontal (eq. 3.17)", "vertical": "the vertical (Fig 3.8)"}),
-    "saddle_definition": ("saddle height measured", {
-        "vertical": "vertically, hip to crank axis (Table 4.1)",
-        "hypotenuse": "straight, hip to crank axis (section 3.1.7)",
-        "hip_to_pedal": "straight, hip to pedal at the bottom (section 3.1.7)"}),
-    "pedal_load": ("horizontal pedal load", {
-        "tangential": "the crank force's horizontal part",
-        "propulsive": "what drives the bicycle (eq. 3.15)"}),
-    "travel_direction": ("bicycle travels towards", {
-        "+x": "+x (ahead of the crank axis)", "-x": "-x (behind it)"}),
-    "knee_branch": ("knee bends", {"plus": "one way (eq. 3.44, + root)",
-                                   "minus": "the other way (eq. 3.44, - root)"}),
-    "com_location": ("segment centres of mass", {
-        "midpoint": "at mid-length", "anthropometric": "from the body-segment table"}),
-    "anthropometry": ("body-segment table", {
-        "winter2009": "Winter (2009)", "deleva1996_male": "de Leva (1996), men"}),
-    "quadratic_constant": ("printed knee equation", {
-        "eq3.40": "constant of eq. 3.40", "eq3.39": "constant of eq. 3.39"}),
-}
+#: What the option dropdowns offer first: the model's own value.
 DEFAULT_WORDS = "the model's default"
 
 
 def option_choices(name: str) -> list[tuple[str, str]]:
     """(words, value) pairs of option ``name`` for a dropdown, the model's default first."""
-    words = OPTION_WORDS[name][1]
+    words = VALUE_WORDS[name]
     return [(DEFAULT_WORDS, "default")] + [(words[v], v) for v in OPTION_CHOICES[name]]
 
 
 def describe_options(opts) -> str:
-    """The resolved options in words, e.g. 'saddle height measured straight, hip to ...'."""
+    """The resolved options in the shared words (:mod:`cyclimb.studies.option_words`), e.g.
+    'saddle-height definition: hip to pedal surface (section 3.1.7); ...'."""
     if opts is None:
         return "options not allowed for this model"
     parts = []
     for name in OPTION_CHOICES:
         value = getattr(opts, name)
-        label, words = OPTION_WORDS[name]
-        parts.append(f"{label} {words.get(value, 'as printed')}")
+        words = VALUE_WORDS[name].get(value or "as_printed", "as printed")
+        parts.append(f"{OPTION_WORDS[name]}: {words}")
     return "; ".join(parts)
 
 
@@ -237,5 +217,6 @@ def rider_of(state: State):
     return with_values(thesis_rider(), H=state.height, M_R=state.mass)
 
 
-__all__ = ["DEFAULT_WORDS", "MODEL_WORDS", "OPTION_WORDS", "SLIDERS", "State", "View",
-           "describe_options", "option_choices", "revolution_points", "rider_of", "update"]
+__all__ = ["DEFAULT_WORDS", "MODEL_WORDS", "OPTION_WORDS", "SLIDERS", "VALUE_WORDS", "State",
+           "View", "describe_options", "option_choices", "revolution_points", "rider_of",
+           "update"]

@@ -89,7 +89,7 @@ class Explorer:
                                        tooltip="model", style={"description_width": "initial"})
         for name in OPTION_CHOICES:
             controls[name] = w.Dropdown(options=option_choices(name), value="default",
-                                        description=OPTION_WORDS[name][0], tooltip=name,
+                                        description=OPTION_WORDS[name], tooltip=name,
                                         style={"description_width": "initial"})
         image = w.Image(format="png")
         label = w.HTML()

@@ -234,5 +234,5 @@ def test_controls_say_what_they_mean_in_words():
     # the code names are the tooltips
     assert {"saddle_definition", "quadratic_constant", "rpm", "model"} <= tooltips
     words = dict(next(c for c in controls if c.tooltip == "saddle_definition").options)
-    assert words["straight, hip to pedal at the bottom (section 3.1.7)"] == "hip_to_pedal"
+    assert words["hip to pedal surface (section 3.1.7)"] == "hip_to_pedal"
     assert not code_name.search(ex.view.describe().split("Options in force")[0])

@@ -321,4 +321,4 @@ def test_explorer_shows_one_figure_and_its_key_in_words(built_copy, lab, driver)
     assert len(images) == 1, f"{len(images)} figures drawn"
     text = driver.find_element(By.CSS_SELECTOR, panel).text
     assert "foot (orange)" in text and "foot (green)" not in text
-    assert "saddle height measured" in text and "quadratic_constant=" not in text
+    assert "saddle-height definition" in text and "quadratic_constant=" not in text
