@@ -162,6 +162,13 @@ uncertainty:
       consistent: {foot_reference: vertical}
       printed: {quadratic_constant: eq3.40}
 
+# What the uncertainty jobs ask a cluster for (profiles/slurm; a local run uses the threads
+# only): memory [MB] and run time [min] of a Monte Carlo chunk, memory and cores of the
+# Sobol job. Results do not depend on them.
+resources:
+  uq_chunk: {mem_mb: 2000, runtime: 60}
+  uq_sobol: {mem_mb: 2000, threads: 2}
+
 # Validation against published values (issue 16; issue 11 section 7): data/published_values.csv.
 published:
   # Saddle and foot readings every published value is computed under. Foot: Fig 3.8

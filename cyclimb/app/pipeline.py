@@ -1,13 +1,14 @@
 """The one interface of the pipeline's steps: ``python -m cyclimb.app.pipeline STEP [JOB]``.
 
 Every step a Snakemake rule runs outside a notebook is a function
-``step(settings, inputs, outputs)`` in :mod:`cyclimb.app.steps` (:data:`STEPS` names its
-module). ``JOB`` is one JSON object ``{"settings": {...}, "input": {...}, "output": {...}}``
-(each key optional): ``settings`` the rule's values, ``input`` and ``output`` its named files
-(a path, or a list of paths). The helper ``step_job`` of ``workflow/rules/common.smk``
-writes it from the rule's params, wildcards and input/output names, and Snakemake records
-it as a param, so a step reruns exactly when one of its values changes. ``--threads N``
-adds ``threads`` (the job's cores) to the settings.
+``step(settings, inputs, outputs)`` (:data:`STEPS` names its module: most are in
+:mod:`cyclimb.app.steps`). ``JOB`` is one JSON object
+``{"settings": {...}, "input": {...}, "output": {...}}`` (each key optional):
+``settings`` the rule's values, ``input`` and ``output`` its named files (a path, or a
+list of paths). The helper ``step_job`` of ``workflow/rules/common.smk`` writes it from
+the rule's params, wildcards and input/output names, and Snakemake records it as a param,
+so a step reruns exactly when one of its values changes. ``--threads N`` adds ``threads``
+(the job's cores) to the settings.
 
 By hand, e.g. the report without its PDF:
 ``python -m cyclimb.app.pipeline report '{"settings": {"pdf": false}}'``.
@@ -23,16 +24,22 @@ import json
 import sys
 from collections.abc import Mapping
 
-#: Step -> module of :mod:`cyclimb.app.steps` defining the function of that name. The
+#: Step -> module (under :mod:`cyclimb.app`) defining the function of that name. The
 #: module is imported only when its step runs (a job loads only the studies it uses), and
-#: its imports are the rule's code inputs (workflow/rules/common.smk, ``step_code``).
+#: its imports are the rule's code inputs (workflow/rules/common.smk, ``step_inputs``).
 STEPS = {
-    "sweep": "sweeps", "readings": "sweeps", "friction": "sweeps", "reach": "sweeps",
-    "model_averages": "sweeps", "saddle_scan": "sweeps", "segments": "sweeps",
-    "constant_power": "validation", "measured": "validation", "published": "validation",
-    "uq_chunk": "uncertainty", "uq_merge": "uncertainty", "uq_sobol": "uncertainty",
-    "overlay": "figures", "index": "figures",
-    "report": "report",
+    "sweep": "steps.sweeps", "readings": "steps.sweeps", "friction": "steps.sweeps",
+    "reach": "steps.sweeps", "model_averages": "steps.sweeps", "saddle_scan": "steps.sweeps",
+    "segments": "steps.sweeps",
+    "constant_power": "steps.validation", "measured": "steps.validation",
+    "published": "steps.validation",
+    "uq_chunk": "steps.uncertainty", "uq_merge": "steps.uncertainty",
+    "uq_sobol": "steps.uncertainty",
+    "overlay": "steps.figures", "index": "steps.figures",
+    "animation": "steps.animation",
+    "poses": "explore_page", "explorer_page": "explore_page",
+    "report_figures": "report_figures",
+    "report": "steps.report",
 }
 
 
@@ -40,7 +47,7 @@ def module_of(step: str) -> str:
     """The module (dotted name) that defines ``step``."""
     if step not in STEPS:
         raise ValueError(f"no step {step!r}; steps: {', '.join(sorted(STEPS))}")
-    return f"cyclimb.app.steps.{STEPS[step]}"
+    return f"cyclimb.app.{STEPS[step]}"
 
 
 def parse_job(text: str) -> tuple[dict, dict, dict]:

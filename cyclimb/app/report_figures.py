@@ -1,25 +1,22 @@
-"""The report's own figures, run by the ``report_figures`` rule (``workflow/rules/report.smk``).
-
-``python -m cyclimb.app.report_figures --claims data/claims.csv --reach ... AVERAGES...``
-draws, with :mod:`cyclimb.figures.report_figures`,
+"""The report's own figures: the ``report_figures`` step (rule ``report_figures``,
+``workflow/rules/report.smk``, run by ``python -m cyclimb.app.pipeline``) draws, with
+:mod:`cyclimb.figures.report_figures`,
 
 - ``headline_fig4_36``: Fig 4.36 (average |M| against crank speed) under every model, at
   the saddle height each reaches (`headline_saddle`), with the crank speeds at which
   section 4.5 says the knee and the hip cross the ankle marked (`claimed_crossings`);
-  what it shows is written to ``--conditions`` for the report's caption: the thesis
+  what it shows is written to the ``conditions`` output for the report's caption: the thesis
   height (``saddle_pct``) and the height the curves were computed at
   (``saddle_computed_pct``, the nearest reachable one where the thesis height cannot
   close the linkage);
 - ``linkage_diagram``: the linkage of section 3.1 at one crank angle (eq. 3.17,
   consistent model, Table 4.1 rider), with the symbols of Fig 3.4.
 
-A module of its own, so that adding a report figure does not make the sweep steps of
-:mod:`cyclimb.app.pipeline` (code the sweeps depend on) rerun.
+A module of its own, so that adding a report figure does not make the sweep steps (whose
+code inputs are their modules' imports) rerun.
 """
 
 from __future__ import annotations
-
-import argparse
 
 import numpy as np
 import pandas as pd
@@ -73,8 +70,13 @@ def computed_saddle(rows: pd.DataFrame, thesis_pct: float) -> float:
     return values[0]
 
 
-def run(args) -> None:
-    """The report's headline figure (Fig 4.36, every model) and the linkage diagram."""
+def report_figures(settings, inputs, outputs) -> None:
+    """The report's headline figure (Fig 4.36, every model; inputs ``averages``, one table per
+    model, ``reach`` and ``claims``) at the preferred height ``saddle_pct`` [%], and the
+    linkage diagram at crank angle ``diagram_crank_angle_deg`` [deg] and saddle height
+    ``diagram_saddle_pct`` [%], as ``formats`` files beside the ``figs`` outputs."""
+    import os
+
     import matplotlib
 
     matplotlib.use("Agg")
@@ -85,15 +87,20 @@ def run(args) -> None:
     from cyclimb.model import reach
     from cyclimb.model.pose import POINTS, pose
 
+    preferred = float(settings["saddle_pct"])
+    angle = float(settings["diagram_crank_angle_deg"])
+    diagram_saddle = float(settings["diagram_saddle_pct"])
+    formats = list(settings["formats"])
+    out = os.path.dirname(outputs["figs"][0])
     plt.style.use("cyclimb.figures.paper")
-    claimed = claimed_crossings(pd.read_csv(args.claims, dtype=str, keep_default_na=False))
-    reach_table = pd.read_csv(args.reach)
+    claimed = claimed_crossings(pd.read_csv(inputs["claims"], dtype=str, keep_default_na=False))
+    reach_table = pd.read_csv(inputs["reach"])
     rows, saddle, computed, conditions = {}, {}, {}, []
-    for path in args.averages:
+    for path in inputs["averages"]:
         df = pd.read_csv(path)
         model = str(df["model"].iloc[0])
         base = df[np.isclose(df["accel_m_s2"], 0.0) & np.isclose(df["friction_coeff"], 0.0)]
-        saddle[model] = headline_saddle(model, base, reach_table, args.saddle)
+        saddle[model] = headline_saddle(model, base, reach_table, preferred)
         rows[model] = base[np.isclose(base["saddle_pct"], saddle[model])]
         computed[model] = computed_saddle(rows[model], saddle[model])
         conditions += [{"model": model, "saddle_pct": saddle[model],
@@ -103,45 +110,22 @@ def run(args) -> None:
                              layout="constrained")
     report_figures.plot_headline(np.atleast_1d(axes), rows, claimed=claimed, saddle=saddle,
                                  computed=computed)
-    out = args.out_dir
-    save_figure(fig, "headline_fig4_36", out, registered=False, formats=args.formats)
+    save_figure(fig, "headline_fig4_36", out, registered=False, formats=formats)
     plt.close(fig)
-    io.write_csv(pd.DataFrame(conditions), args.conditions)
+    io.write_csv(pd.DataFrame(conditions), outputs["conditions"])
 
     opts = Options().resolve("consistent")
-    leg = pose(args.diagram_angle, saddle_pct=args.diagram_saddle, model="consistent",
-               options=opts)
+    leg = pose(angle, saddle_pct=diagram_saddle, model="consistent", options=opts)
     if np.isnan(leg.l_y):
         raise reach.SaddleHeightUnreachable(
-            f"--diagram-saddle {args.diagram_saddle:g} %: no hip height has this saddle height "
+            f"diagram_saddle_pct={diagram_saddle:g} %: no hip height has this saddle height "
             f"under saddle_definition='{opts.saddle_definition}'")
     pts = pd.DataFrame(leg.points[0], index=list(POINTS), columns=["x_m", "y_m"]).astype(float)
-    angles = {"q1": args.diagram_angle, "phi_f": float(np.degrees(leg.phi_f[0])),
+    angles = {"q1": angle, "phi_f": float(np.degrees(leg.phi_f[0])),
               "q2_reference": 90.0 if opts.foot_reference == "vertical" else 0.0,
               "theta1": float(np.degrees(leg.theta1[0])),
               "theta2": float(np.degrees(leg.theta2[0]))}
     fig, ax = plt.subplots(figsize=(4.5, 4.5))
     report_figures.plot_linkage_diagram(ax, pts, angles_deg=angles)
-    save_figure(fig, "linkage_diagram", out, registered=False, formats=args.formats)
+    save_figure(fig, "linkage_diagram", out, registered=False, formats=formats)
     plt.close(fig)
-
-
-def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m cyclimb.app.report_figures",
-                                description=__doc__.split("\n\n")[0])
-    p.add_argument("--claims", required=True)
-    p.add_argument("--reach", required=True)
-    p.add_argument("--saddle", type=float, required=True, help="preferred saddle height [%%]")
-    p.add_argument("--diagram-angle", type=float, required=True, help="crank angle [deg]")
-    p.add_argument("--diagram-saddle", type=float, required=True, help="saddle height [%%]")
-    p.add_argument("--out-dir", required=True, help="folder for the figure files")
-    p.add_argument("--formats", type=lambda s: s.split(","), default=["png"],
-                   help="comma-separated file formats (png, pdf, svg; default png)")
-    p.add_argument("--conditions", required=True, help="CSV: what the headline shows")
-    p.add_argument("averages", nargs="+")
-    run(p.parse_args(argv))
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

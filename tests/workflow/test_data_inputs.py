@@ -49,8 +49,8 @@ READERS = {
     # Table 4.1's stated saddle range (cyclimb.model.readings), for the reach table's coverage
     "data/table4_1_sweeps.csv": {*MODEL_STEPS, "report"},
     "data/figures.csv": FIGURE_READERS,
-    "data/claims.csv": {"claims", "report", "report_figures", "explorer_page", "linkage_poses",
-                        "figure_index", *OVERLAYS},
+    "data/claims.csv": {"claims", "report", "report_figures", "explorer_page", "figure_index",
+                        *OVERLAYS},
     "data/subject_responses.csv": {"subjects", "claims", "report"},
     "data/subject_responses.sha256": {"subjects", "claims"},
     "data/table_summary_rows.csv": {"subjects", "report"},

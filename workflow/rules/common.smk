@@ -2,7 +2,6 @@
 
 import os
 import re
-import shlex
 import sys
 from pathlib import Path
 
@@ -161,11 +160,6 @@ def report_products(wildcards):
     return sorted(products)
 
 
-def quoted(value):
-    """A shell word for ``value``, also when it is empty (Snakemake's ``:q`` drops "")."""
-    return shlex.quote(str(value))
-
-
 def external_mirror():
     """The measured-data mirror for the rules: config ``external_mirror`` (relative to the
     project), else $CYCLIMB_EXTERNAL_MIRROR, else "" (download into .cache/external/).
@@ -194,14 +188,15 @@ def check_data_inputs():
         )
 
 
-MEASURED_TABLES = ["measured_profiles", "measured_peaks", "measured_status"]
+# The model cyclimb.studies.measured drives with measured pedal loads (its only one).
+MEASURED_MODEL = "consistent"
 
 
 def measured_inputs(wildcards):
-    """The measured-load tables (rule measured_loads) drive the consistent model only."""
-    if wildcards.model != "consistent":
+    """The measured-load tables (rule measured_loads), for the model they drive."""
+    if wildcards.model != MEASURED_MODEL:
         return []
-    return expand("results/validation/consistent/{t}.csv", t=MEASURED_TABLES)
+    return list(rules.measured_loads.output)
 
 
 def config_sources():

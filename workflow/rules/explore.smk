@@ -32,24 +32,22 @@ rule explore_notebook:
 
 rule linkage_animation:
     input:
-        **step_inputs(modules=["cyclimb.app.explore"]),
+        **step_inputs("animation"),
     output:
-        "figures/animation/linkage_{model}.gif",
+        gif="figures/animation/linkage_{model}.gif",
     log:
         "logs/animation/linkage_{model}.log",
     conda:
         CONDA_ENV
     params:
-        rpm=EXPLORE["rpm"],
-        accel=EXPLORE["accel_m_s2"],
-        saddle=EXPLORE["saddle_pct"],
-        frames=EXPLORE["frames"],
-        dpi=EXPLORE["dpi"],
-        fps=EXPLORE["fps"],
+        job=step_job(
+            {
+                k: EXPLORE[k]
+                for k in ("rpm", "accel_m_s2", "saddle_pct", "frames", "dpi", "fps")
+            }
+        ),
     shell:
-        "python -m cyclimb.app.explore --out {output:q} --model {wildcards.model} "
-        "--rpm {params.rpm} --accel {params.accel} --saddle {params.saddle} "
-        "--frames {params.frames} --dpi {params.dpi} --fps {params.fps} > {log} 2>&1"
+        step("animation")
 
 
 # The report's explorer page: the sweep tables and the linkage's joint positions as one
@@ -58,46 +56,48 @@ rule linkage_animation:
 # height and acceleration, and config explore.page_crank_angle_deg.
 rule linkage_poses:
     input:
-        **step_inputs(modules=["cyclimb.app.explore_page"]),
+        **step_inputs("poses"),
     output:
-        "results/explore/{model}/poses.csv",
+        poses="results/explore/{model}/poses.csv",
     log:
         "logs/{model}/linkage_poses.log",
     conda:
         CONDA_ENV
     params:
-        saddle=_csv(config["sweep"]["saddle_pct"]),
-        angles=config["n_angles"],
+        job=step_job(
+            {
+                "saddle_pct": config["sweep"]["saddle_pct"],
+                "n_angles": config["n_angles"],
+            }
+        ),
     shell:
-        "python -m cyclimb.app.explore_page poses --model {wildcards.model} "
-        "--saddle {params.saddle} --angles {params.angles} --out {output:q} > {log} 2>&1"
+        step("poses")
 
 
 rule explorer_page:
     input:
-        **step_inputs(modules=["cyclimb.app.explore_page"]),
+        **step_inputs("explorer_page"),
         profiles=expand(rules.sweep.output.profiles, model=MODELS),
         averages=expand(rules.sweep.output.averages, model=MODELS),
-        poses=expand(rules.linkage_poses.output, model=MODELS),
+        poses=expand(rules.linkage_poses.output.poses, model=MODELS),
         reach=rules.reach_table.output.reach,
         claims="data/claims.csv",
     output:
-        "results/explore/explorer.html",
+        page="results/explore/explorer.html",
     log:
         "logs/explorer_page.log",
     conda:
         CONDA_ENV
     params:
-        models=",".join(MODELS),
-        rpm=EXPLORE["rpm"],
-        saddle=config["figures"]["saddle_pct"],
-        accel=config["figures"]["accel_m_s2"],
-        angle=EXPLORE["page_crank_angle_deg"],
-        # the model whose parts and linkage show first
-        model=EXPLORE["page_model"],
+        job=step_job(
+            {
+                "models": MODELS,
+                "rpm": EXPLORE["rpm"],
+                "saddle_pct": config["figures"]["saddle_pct"],
+                "accel_m_s2": config["figures"]["accel_m_s2"],
+                "angle_deg": EXPLORE["page_crank_angle_deg"],
+                "model": EXPLORE["page_model"],
+            }
+        ),
     shell:
-        "python -m cyclimb.app.explore_page page --models {params.models} "
-        "--profiles {input.profiles:q} --averages {input.averages:q} --poses {input.poses:q} "
-        "--reach {input.reach:q} --claims {input.claims:q} --rpm {params.rpm} --accel {params.accel} "
-        "--saddle {params.saddle} --angle {params.angle} --model {params.model} "
-        "--out {output:q} > {log} 2>&1"
+        step("explorer_page")

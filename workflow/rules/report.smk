@@ -12,11 +12,10 @@ EXTRA_TARGETS.extend(["report/_build/html/index.html", "report/_build/report.pdf
 # crossings marked (the first screen), and the labelled linkage of section 3.1 (model page).
 rule report_figures:
     input:
-        **step_inputs(modules=["cyclimb.app.report_figures"]),
+        **step_inputs("report_figures"),
         averages=expand(rules.sweep.output.averages, model=MODELS),
         reach=rules.reach_table.output.reach,
         claims="data/claims.csv",
-        # the labelled linkage is drawn from the model's geometry (model data)
     output:
         figs=expand(
             "figures/report/{f}.{ext}",
@@ -29,17 +28,15 @@ rule report_figures:
     conda:
         CONDA_ENV
     params:
-        out_dir=lambda wildcards, output: os.path.dirname(output.figs[0]),
-        formats=FORMATS_ARG,
-        saddle=config["figures"]["saddle_pct"],
-        angle=config["report"]["diagram_crank_angle_deg"],
-        diagram_saddle=config["report"]["diagram_saddle_pct"],
+        job=step_job(
+            {
+                "saddle_pct": config["figures"]["saddle_pct"],
+                "formats": FORMATS,
+                **config["report"],
+            }
+        ),
     shell:
-        "python -m cyclimb.app.report_figures --claims {input.claims:q} "
-        "--reach {input.reach:q} --saddle {params.saddle} --diagram-angle {params.angle} "
-        "--diagram-saddle {params.diagram_saddle} --out-dir {params.out_dir:q} "
-        "--formats {params.formats} "
-        "--conditions {output.conditions:q} {input.averages:q} > {log} 2>&1"
+        step("report_figures")
 
 
 rule report:

@@ -33,8 +33,7 @@ rule uq_chunk:
     conda:
         CONDA_ENV
     resources:
-        mem_mb=2000,
-        runtime=60,
+        **config["resources"]["uq_chunk"],
     params:
         job=step_job(UQ),
     shell:
@@ -73,9 +72,9 @@ rule uq_sobol:
         "logs/uncertainty/{model}/sobol.log",
     conda:
         CONDA_ENV
-    threads: 2
+    threads: config["resources"]["uq_sobol"]["threads"]
     resources:
-        mem_mb=2000,
+        mem_mb=config["resources"]["uq_sobol"]["mem_mb"],
     params:
         job=step_job(UQ),
     shell:

@@ -24,11 +24,11 @@ rule measured_loads:
         **step_inputs("measured"),
         sources="data/external_sources.csv",
     output:
-        profiles="results/validation/consistent/measured_profiles.csv",
-        peaks="results/validation/consistent/measured_peaks.csv",
-        status="results/validation/consistent/measured_status.csv",
+        profiles=f"results/validation/{MEASURED_MODEL}/measured_profiles.csv",
+        peaks=f"results/validation/{MEASURED_MODEL}/measured_peaks.csv",
+        status=f"results/validation/{MEASURED_MODEL}/measured_status.csv",
     log:
-        "logs/consistent/measured_loads.log",
+        f"logs/{MEASURED_MODEL}/measured_loads.log",
     conda:
         CONDA_ENV
     params:

@@ -7,7 +7,7 @@ description: >
 type: object
 additionalProperties: false
 required: [models, n_angles, figures, claims, constant_power, measured_loads, explore, sweep,
-           uncertainty, published, subjects, report]
+           uncertainty, published, subjects, report, resources]
 definitions:
   rpm: {type: number, exclusiveMinimum: 0, maximum: 300}
   accel: {type: number, minimum: -10, maximum: 10}
@@ -103,6 +103,26 @@ properties:
     properties:
       saddle_pct: {type: array, minItems: 1, items: {$ref: "#/definitions/saddle"}}
       kautz_cadence_source: {type: string, minLength: 1}
+  resources:
+    description: what the uncertainty jobs ask a cluster for (results do not depend on it)
+    type: object
+    additionalProperties: false
+    required: [uq_chunk, uq_sobol]
+    properties:
+      uq_chunk:
+        type: object
+        additionalProperties: false
+        required: [mem_mb, runtime]
+        properties:
+          mem_mb: {type: integer, minimum: 1}
+          runtime: {type: integer, minimum: 1, description: minutes}
+      uq_sobol:
+        type: object
+        additionalProperties: false
+        required: [mem_mb, threads]
+        properties:
+          mem_mb: {type: integer, minimum: 1}
+          threads: {type: integer, minimum: 1, maximum: 256}
   subjects:
     type: object
     additionalProperties: false
