@@ -41,6 +41,11 @@ def _path(module: str, root: Path) -> Path:
     return base / "__init__.py" if base.is_dir() else base.with_suffix(".py")
 
 
+@functools.cache
+def _upstream(module: str, package: str) -> frozenset[str]:
+    return frozenset(_graph(package).find_upstream_modules(module))
+
+
 def imported_modules(modules: Iterable[str], package: str = "cyclimb") -> set[str]:
     """``modules``, every module of ``package`` they import (transitively) and the
     packages that contain them."""
@@ -49,7 +54,7 @@ def imported_modules(modules: Iterable[str], package: str = "cyclimb") -> set[st
     for module in modules:
         if module not in graph.modules:
             raise ValueError(f"{module}: not a module of {package}")
-        found |= {module, *graph.find_upstream_modules(module)}
+        found |= {module, *_upstream(module, package)}
     parents = {".".join(m.split(".")[:i]) for m in found for i in range(1, m.count(".") + 1)}
     # a package's __init__ imports run too
     more = parents - found
@@ -57,7 +62,7 @@ def imported_modules(modules: Iterable[str], package: str = "cyclimb") -> set[st
         found |= more
         new = set()
         for m in more:
-            new |= set(graph.find_upstream_modules(m))
+            new |= _upstream(m, package)
         new |= {".".join(m.split(".")[:i]) for m in new for i in range(1, m.count(".") + 1)}
         more = new - found
     return found
@@ -93,6 +98,7 @@ def code_files(modules: Iterable[str], root: str | Path = ".") -> list[str]:
     return sorted(p.as_posix() for p in files)
 
 
+@functools.cache
 def _data_names(data: Path) -> dict[str, str]:
     """File name or path under ``data`` -> the file's path, for the tables of ``data``."""
     by_name = {}
@@ -108,13 +114,25 @@ def _named(text: str, by_name: dict[str, str], prefix: str) -> set[str]:
             if n in by_name}
 
 
+@functools.cache
+def _scan(path: str, data: Path, reader: bool):
+    """What the module at ``path`` names: ``(files, {function: files})``, the functions only
+    for a module of readers (:func:`_reader_functions`)."""
+    by_name, prefix = _data_names(data), f"{data.as_posix()}/"
+    text = Path(path).read_text()
+    if reader:
+        return _reader_functions(text, by_name, prefix)
+    return _named(text, by_name, prefix), {}
+
+
 def _reader_functions(source: str, by_name: dict[str, str], prefix: str):
     """``(files named outside functions, {function: files it or the module's functions it
     calls name})`` of a module of readers."""
     tree = ast.parse(source)
+    lines = source.splitlines(keepends=True)
     top, own, calls = set(), {}, {}
     for node in tree.body:
-        text = ast.get_source_segment(source, node) or ""
+        text = "".join(lines[node.lineno - 1:node.end_lineno])
         if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
             own[node.name] = _named(text, by_name, prefix)
             calls[node.name] = {n.id for n in ast.walk(node) if isinstance(n, ast.Name)}
@@ -144,24 +162,26 @@ def data_files(code: Iterable[str], data: str | Path = "data",
     their functions whenever the module is imported.
     """
     data = Path(data)
-    by_name, prefix = _data_names(data), f"{data.as_posix()}/"
-    found, functions, sources = set(), {}, []
+    found, functions, users = set(), {}, []
     for path in code:
         if not path.endswith(".py"):
             continue
-        text = Path(path).read_text()
-        if path.startswith(readers):
-            top, names = _reader_functions(text, by_name, prefix)
-            found |= top
-            functions.update({f: files for f, files in names.items() if files})
-        else:
-            found |= _named(text, by_name, prefix)
-            sources.append(text)
+        reader = path.startswith(readers)
+        files, names = _scan(path, data, reader)
+        found |= files
+        functions.update({f: files for f, files in names.items() if files})
+        if not reader:
+            users.append(path)
     for name, files in functions.items():
-        pattern = re.compile(rf"\b{re.escape(name)}\b")
-        if any(pattern.search(text) for text in sources):
+        if not files <= found and any(name in _words(path) for path in users):
             found |= files
     return sorted(found)
+
+
+@functools.cache
+def _words(path: str) -> frozenset[str]:
+    """The identifiers in the source file ``path``."""
+    return frozenset(re.findall(r"[A-Za-z_]\w*", Path(path).read_text()))
 
 
 @functools.cache
