@@ -1,9 +1,10 @@
 """The animation step: the linkage over one revolution as a GIF
-(:func:`cyclimb.app.explore.write_animation`)."""
+(:func:`cyclimb.app.explore_animation.write_animation`)."""
 
 from __future__ import annotations
 
-from cyclimb.app.explore import State, write_animation
+from cyclimb.app.explore_animation import write_animation
+from cyclimb.app.explore_view import State
 
 
 def animation(settings, inputs, outputs) -> None:
