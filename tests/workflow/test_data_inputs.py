@@ -26,9 +26,11 @@ from .conftest import REPO, snakemake, tracked_copy
 #: notebook, whose parameter check imports cyclimb.model.params for the model names.
 NOTEBOOK_FIGURES = {f"{family}_figures" for family in ("profiles", "acceleration", "cadence",
                                                        "saddle", "friction")}
-MODEL_STEPS = {"sweep", "friction_table", "reach_table", "model_averages", "saddle_scan",
-               "segments_table", "reading_sweeps", "measured_loads", "published_study",
-               "constant_power"}
+#: The steps of one module, cyclimb.app.steps.sweeps (whose reach table reads Table 4.1's
+#: stated saddle range).
+SWEEP_STEPS = {"sweep", "friction_table", "reach_table", "model_averages", "saddle_scan",
+               "segments_table", "reading_sweeps"}
+MODEL_STEPS = {*SWEEP_STEPS, "measured_loads", "published_study", "constant_power"}
 MODEL_READERS = {*MODEL_STEPS, "uq_chunk", "uq_merge", "uq_sobol", "uncertainty",
                  "explore_notebook", "linkage_animation", "linkage_poses", "explorer_page",
                  "report_figures", "report", "claims", "subjects", "validation",
@@ -47,19 +49,15 @@ READERS = {
     "data/drillis_contini_lengths.csv": MODEL_READERS,
     "data/anthropometry.csv": MODEL_READERS,
     # Table 4.1's stated saddle range (cyclimb.model.readings), for the reach table's coverage
-    "data/table4_1_sweeps.csv": {*MODEL_STEPS, "report"},
+    "data/table4_1_sweeps.csv": {*SWEEP_STEPS, "report"},
     "data/figures.csv": FIGURE_READERS,
     "data/claims.csv": {"claims", "report", "report_figures", "explorer_page", "figure_index",
                         *OVERLAYS},
     "data/subject_responses.csv": {"subjects", "claims", "report"},
     "data/subject_responses.sha256": {"subjects", "claims"},
     "data/table_summary_rows.csv": {"subjects", "report"},
-    "data/external_sources.csv": {"measured_loads", "published_study", "constant_power",
-                                  "report"},
-    # the validation steps share one module (cyclimb.app.steps.validation), which imports
-    # the published study and its reader (cyclimb.io.published_values)
-    "data/published_values.csv": {"published_study", "constant_power", "measured_loads",
-                                  "validation", "report"},
+    "data/external_sources.csv": {"measured_loads", "published_study", "report"},
+    "data/published_values.csv": {"published_study", "validation", "report"},
     "data/validation_protocol.csv": {"validation", "report"},
     "data/uncertainty_inputs.csv": {"uq_chunk", "uq_merge", "uq_sobol", "uncertainty", "report"},
     "data/reference_curves/pending.csv": {"validation", "figure_index", *OVERLAYS},

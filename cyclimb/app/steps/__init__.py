@@ -6,8 +6,15 @@ named files (a path, or a list of paths). :mod:`cyclimb.app.pipeline` runs them 
 (``python -m cyclimb.app.pipeline STEP JOB``). A rule's code inputs are the modules its
 step's module imports, so each module imports only the studies its steps run:
 :mod:`~cyclimb.app.steps.sweeps` (sweep tables and the model's tables),
-:mod:`~cyclimb.app.steps.validation` (constant power, measured loads, published values),
+:mod:`~cyclimb.app.steps.constant_power`, :mod:`~cyclimb.app.steps.measured` and
+:mod:`~cyclimb.app.steps.published` (the validation studies),
+:mod:`~cyclimb.app.steps.animation` (the linkage GIF),
 :mod:`~cyclimb.app.steps.uncertainty` (Monte Carlo chunks, their merge, Sobol indices),
 :mod:`~cyclimb.app.steps.figures` (the both-models overlays, the figure index),
 :mod:`~cyclimb.app.steps.report` (the HTML and PDF report).
 """
+
+
+def floats(values) -> list[float]:
+    """A list of numbers as floats (the studies' conditions)."""
+    return [float(v) for v in values]

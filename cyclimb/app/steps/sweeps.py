@@ -6,13 +6,9 @@ from __future__ import annotations
 import numpy as np
 
 from cyclimb import io
+from cyclimb.app.steps import floats
 from cyclimb.model.params import DEFAULT_RULE
 from cyclimb.studies import model_tables, reading_sweeps, sweeps
-
-
-def floats(values) -> list[float]:
-    """A list of numbers as floats (the studies' conditions)."""
-    return [float(v) for v in values]
 
 
 def cadences(settings) -> np.ndarray:
