@@ -9,7 +9,6 @@ import functools
 
 import numpy as np
 
-from cyclimb.evidence import curve_features as h
 from cyclimb.evidence.claim_tables import (
     DISTAL,
     Collector,
@@ -18,6 +17,12 @@ from cyclimb.evidence.claim_tables import (
     label,
     reach_limits,
     rows_at,
+)
+from cyclimb.evidence.curve_features import (
+    crossing_speed,
+    linear_fit,
+    relative_change,
+    saddle_shape,
 )
 
 
@@ -48,7 +53,7 @@ def accel_trend(t, **args):
             if x is None:
                 out.skip(label(joint, cond), y)
                 continue
-            f = h.linear_fit(x, y)
+            f = linear_fit(x, y)
             out.add(label(joint, cond), slope=f.slope, rel_change_pct=f.rel_change_pct,
                     abs_rel_change_pct=abs(f.rel_change_pct), nonlinearity_pct=f.nonlinearity_pct)
     return out.result()
@@ -79,7 +84,7 @@ def _rpm_check(fn):
 def crossing_cadence(x, curves, args):
     """Crank speed where mean |M| of ``joint`` (all listed: the last to) rises through
     ``other``'s [rpm], and the fewest upward crossings."""
-    speeds, counts = zip(*(h.crossing_speed(x, curves[j], curves[args["other"]])
+    speeds, counts = zip(*(crossing_speed(x, curves[j], curves[args["other"]])
                            for j in as_list(args["joint"])), strict=True)
     return {"cadence_rpm": max(speeds), "n_crossings": min(counts)}
 
@@ -93,7 +98,7 @@ def below_at_start(x, curves, args):
 @_rpm_check
 def rpm_slopes(x, curves, args):
     """Smallest least-squares slope of mean |M| against crank speed [N m/rpm]."""
-    return {"min_slope": min(h.linear_fit(x, curves[j]).slope for j in as_list(args["joints"]))}
+    return {"min_slope": min(linear_fit(x, curves[j]).slope for j in as_list(args["joints"]))}
 
 
 def rpm_change(t, **args):
@@ -106,7 +111,7 @@ def rpm_change(t, **args):
             if x is None:
                 out.skip(label(joint, cond), y)
             else:
-                ch.append(h.relative_change(y[0], y[-1]))
+                ch.append(relative_change(y[0], y[-1]))
     if ch:
         out.add(f"saddle {args['saddle_pct']:g} %", max_rel_change_pct=max(ch),
                 min_rel_change_pct=min(ch))
@@ -124,7 +129,7 @@ def accel_change(t, **args):
         return out.result()
     w = rows.pivot_table(index="cadence_rpm", columns="accel_m_s2",
                          values=f"{args['joint']}_mean_abs_Nm")
-    ch = h.relative_change(w.iloc[:, 0].to_numpy(), w.iloc[:, -1].to_numpy())
+    ch = relative_change(w.iloc[:, 0].to_numpy(), w.iloc[:, -1].to_numpy())
     out.add(f"saddle {args['saddle_pct']:g} %", max_rel_change_pct=np.max(ch))
     return out.result()
 
@@ -163,7 +168,7 @@ def saddle_trend(t, **args):
             out.skip(label(args["joint"], {**cond, "saddle_pct": p}), "unreachable")
         ok = ~np.isnan(y)
         if ok.sum() >= 2:
-            out.add(label(args["joint"], cond), change_lowering_pct=h.relative_change(
+            out.add(label(args["joint"], cond), change_lowering_pct=relative_change(
                 y[ok][0], y[ok][-1]), monotone=all(np.diff(y[ok]) < 0))
     return out.result()
 
@@ -240,7 +245,7 @@ def knee_saddle_shape(t, **args):
         cond, pct, y = _vs_saddle(t, {**args, "saddle_pct": None}, "knee", acc)
         for p in pct[np.isnan(y)]:
             out.skip(label("knee", {**cond, "saddle_pct": p}), "unreachable")
-        out.add(label("knee", cond), **h.saddle_shape(pct, y))
+        out.add(label("knee", cond), **saddle_shape(pct, y))
     return out.result()
 
 
@@ -278,5 +283,5 @@ def below_saddle_excess(t, **args):
         out.skip(args["joint"], f"no reachable height below {args['below']:g} % or at "
                  f"{args['ref']:g} %")
         return out.result()
-    out.add(label(args["joint"], cond), excess_pct=h.relative_change(ref[0], lo.max()))
+    out.add(label(args["joint"], cond), excess_pct=relative_change(ref[0], lo.max()))
     return out.result()

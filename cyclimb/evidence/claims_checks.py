@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from cyclimb.evidence import curve_features as h
 from cyclimb.evidence.average_checks import (
     accel_change,
     accel_trend,
@@ -39,6 +38,7 @@ from cyclimb.evidence.claim_tables import (  # noqa: F401  (re-exported for clai
     options_of,
     reach_limits,
 )
+from cyclimb.evidence.curve_features import linear_fit
 from cyclimb.evidence.profile_checks import (
     accel_shape_similarity,
     amplitude_change,
@@ -70,7 +70,7 @@ def friction_linearity(t, **args):
     """Straight-line fit of the eq. 3.15 force against friction, per acceleration."""
     out = Collector()
     for acc, g in t.friction.groupby("accel_m_s2", sort=True):
-        f = h.linear_fit(g["friction_coeff"], g["propulsive_force_N"])
+        f = linear_fit(g["friction_coeff"], g["propulsive_force_N"])
         out.add(f"{acc:g} m/s^2", slope=f.slope, nonlinearity_pct=f.nonlinearity_pct)
     return out.result()
 

@@ -14,11 +14,12 @@ from dataclasses import dataclass, fields
 import numpy as np
 import pandas as pd
 
-from cyclimb.evidence.subject_data import SWEPT_RANGE_PCT, _Frame
+from cyclimb.evidence.subject_data import SWEPT_RANGE_PCT
+from cyclimb.evidence.tidy import TidyResult
 
 
 @dataclass(frozen=True)
-class AgreementResult(_Frame):
+class AgreementResult(TidyResult):
     """Ordering agreement between subjects' medians and model moments, shape (n_rows,).
 
     ``agrees`` is True/False, or None where it cannot be computed or subjects tie.

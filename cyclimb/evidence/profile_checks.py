@@ -9,7 +9,7 @@ import functools
 
 import numpy as np
 
-from cyclimb.evidence import curve_features as h
+from cyclimb.evidence import curve_features
 from cyclimb.evidence.claim_tables import (
     CheckValue,
     Collector,
@@ -54,43 +54,44 @@ def _y(rows, joint, args, component=None):
 
 
 def _crossings(a, y, args):
-    return h.zero_crossings(a, y, direction=args.get("direction", "any"))
+    return curve_features.zero_crossings(a, y, direction=args.get("direction", "any"))
 
 
 
 @_profile_check
 def dominant_harmonic(a, rows, joint, args):
     """Cycles per revolution of the curve's largest harmonic."""
-    return {"harmonic": h.dominant_cycles(_y(rows, joint, args))}
+    return {"harmonic": curve_features.dominant_cycles(_y(rows, joint, args))}
 
 
 @_profile_check
 def extremum_angle(a, rows, joint, args):
     """Crank angle of the maximum or minimum [deg]."""
-    return {"angle_deg": h.peak_angle(a, _y(rows, joint, args), feature=args["feature"])}
+    y = _y(rows, joint, args)
+    return {"angle_deg": curve_features.peak_angle(a, y, feature=args["feature"])}
 
 
 @_profile_check
 def extrema_angles(a, rows, joint, args):
     """Crank angles of the maximum and of the minimum [deg]."""
     y = _y(rows, joint, args)
-    return {"max_deg": h.peak_angle(a, y, feature="max"),
-            "min_deg": h.peak_angle(a, y, feature="min")}
+    return {"max_deg": curve_features.peak_angle(a, y, feature="max"),
+            "min_deg": curve_features.peak_angle(a, y, feature="min")}
 
 
 @_profile_check
 def zero_crossings_at(a, rows, joint, args):
     """Number of crossings and largest miss of the target angles [deg]."""
     c = _crossings(a, _y(rows, joint, args), args)
-    return {"n_crossings": c.size, "max_miss_deg": h.nearest_miss(c, args["targets"])}
+    return {"n_crossings": c.size, "max_miss_deg": curve_features.nearest_miss(c, args["targets"])}
 
 
 @_profile_check
 def extremum_and_crossing(a, rows, joint, args):
     """Angle of the extremum [deg] and largest miss of the target crossings [deg]."""
     y = _y(rows, joint, args)
-    return {"angle_deg": h.peak_angle(a, y, feature=args["feature"]),
-            "max_miss_deg": h.nearest_miss(_crossings(a, y, args), args["targets"])}
+    return {"angle_deg": curve_features.peak_angle(a, y, feature=args["feature"]),
+            "max_miss_deg": curve_features.nearest_miss(_crossings(a, y, args), args["targets"])}
 
 
 @_profile_check
@@ -98,14 +99,15 @@ def start_and_crossing(a, rows, joint, args):
     """|y(0 deg)| as % of max|y| and largest miss of the target crossings [deg]."""
     y = _y(rows, joint, args)
     return {"start_pct": abs(y[0]) / np.max(np.abs(y)) * 100,
-            "max_miss_deg": h.nearest_miss(_crossings(a, y, args), args["targets"])}
+            "max_miss_deg": curve_features.nearest_miss(_crossings(a, y, args), args["targets"])}
 
 
 @_profile_check
 def common_zero_crossings(a, rows, joint, args):
     """Crossings of the first component matched by one of the second within tol_deg."""
-    first, second = (h.zero_crossings(a, _y(rows, joint, args, c)) for c in args["components"])
-    n = sum(1 for x in first if second.size and np.min(h.circular_distance(second, x))
+    first, second = (curve_features.zero_crossings(a, _y(rows, joint, args, c))
+                     for c in args["components"])
+    n = sum(1 for x in first if second.size and np.min(curve_features.circular_distance(second, x))
             <= args["tol_deg"])
     return {"n_shared": n}
 
@@ -127,13 +129,13 @@ def component_min_pct(a, rows, joint, args):
 @_profile_check
 def steepest_drop(a, rows, joint, args):
     """Crank angle of the largest one-step fall [deg]."""
-    return {"angle_deg": h.steepest_fall(a, _y(rows, joint, args))}
+    return {"angle_deg": curve_features.steepest_fall(a, _y(rows, joint, args))}
 
 
 @_profile_check
 def stroke_ratio(a, rows, joint, args):
     """Mean |M| over 0-180 deg / mean |M| over 180-360 deg."""
-    return {"ratio": h.stroke_ratio(a, _y(rows, joint, args))}
+    return {"ratio": curve_features.stroke_ratio(a, _y(rows, joint, args))}
 
 
 @_profile_check
@@ -164,10 +166,10 @@ def _similarity(t, args, vary):
                 continue
             ref = curves[0]
             out.add(label(joint, cond) if cond else joint,
-                    min_correlation=min(h.correlation(ref, c) for c in curves[1:]),
+                    min_correlation=min(curve_features.correlation(ref, c) for c in curves[1:]),
                     spread_pct=max(np.max(np.abs(c - ref)) for c in curves[1:])
                     / np.max(np.abs(ref)) * 100,
-                    rel_change_pct=h.relative_change(np.max(np.abs(ref)),
+                    rel_change_pct=curve_features.relative_change(np.max(np.abs(ref)),
                                                      np.max(np.abs(curves[-1]))))
     return out.result()
 

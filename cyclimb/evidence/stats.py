@@ -34,11 +34,11 @@ from cyclimb.evidence.subject_data import (  # noqa: F401  (load_responses is pu
     JOINTS,
     SADDLE_PCT,
     SWEPT_RANGE_PCT,
-    _Frame,
     load_responses,
     validate_responses,
     verify_sha256,
 )
+from cyclimb.evidence.tidy import TidyResult
 
 
 # ------------------------------------------------------------------ printed summaries
@@ -49,7 +49,7 @@ def _half_ulp(printed: str) -> float:
 
 
 @dataclass(frozen=True)
-class SummaryCheck(_Frame):
+class SummaryCheck(TidyResult):
     """Recomputation of the printed "mean ± SD" rows (Tables 3.1-3.6).
 
     All fields have shape (n_rows,). ``sd_matches`` is one of ``sample``
@@ -125,7 +125,7 @@ def check_summary_rows(responses: pd.DataFrame, printed: pd.DataFrame) -> Summar
 
 
 @dataclass(frozen=True)
-class Descriptives(_Frame):
+class Descriptives(TidyResult):
     """Per-group descriptives, fields of shape (n_rows,). ``iqr`` uses linear quantiles."""
 
     group_by: np.ndarray
@@ -230,7 +230,7 @@ def friedman_exact_p(x: np.ndarray) -> float:
 
 
 @dataclass(frozen=True)
-class FriedmanResult(_Frame):
+class FriedmanResult(TidyResult):
     """Friedman test of saddle height per joint, fields of shape (n_joints,).
 
     ``pvalue`` is the exact conditional p (:func:`friedman_exact_p`); ``pvalue_asymptotic``
@@ -274,7 +274,7 @@ def friedman_by_joint(responses: pd.DataFrame) -> FriedmanResult:
 
 
 @dataclass(frozen=True)
-class PairwiseResult(_Frame):
+class PairwiseResult(TidyResult):
     """Pairwise Wilcoxon signed-rank tests between saddle heights, shape (n_tests,)."""
 
     joint: np.ndarray

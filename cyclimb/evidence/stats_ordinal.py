@@ -26,7 +26,8 @@ from scipy import stats as sps
 from scipy.special import expit
 from statsmodels.miscmodels.ordinal_model import OrderedModel
 
-from cyclimb.evidence.subject_data import SADDLE_PCT, _Frame
+from cyclimb.evidence.subject_data import SADDLE_PCT
+from cyclimb.evidence.tidy import TidyResult
 
 TERMS = ("saddle_95", "saddle_40", "joint_knee", "joint_hip", "athletic")
 _BIG = 15.0  # |logit coefficient| beyond this (odds ratio > 3e6) signals (quasi-)separation
@@ -180,7 +181,7 @@ def firth_cumulative_logit(X: np.ndarray, y: np.ndarray,
 
 
 @dataclass(frozen=True)
-class OrdinalFit(_Frame):
+class OrdinalFit(TidyResult):
     """Proportional-odds fit; array fields have shape (n_terms,), the rest are scalars.
 
     Maximum likelihood (``coef``, ``se_model``, ``odds_ratio``) with its diagnostics
@@ -327,7 +328,7 @@ def fit_proportional_odds(responses: pd.DataFrame, *, n_boot: int = 999,
 
 
 @dataclass(frozen=True)
-class POCheck(_Frame):
+class POCheck(TidyResult):
     """Separate binary logits P(response > j) at each cut-point j vs the PO slopes.
 
     Fields have shape (n_cutpoints * n_terms,). Under PO each ``coef_binary``
@@ -416,7 +417,7 @@ def _exact_p_rows(d: np.ndarray) -> np.ndarray:
 
 
 @dataclass(frozen=True)
-class PowerResult(_Frame):
+class PowerResult(TidyResult):
     """Power of the two-sided exact signed-rank test, knee 95 % vs 75 %, shape (n_rows,).
 
     ``n_required`` (scalar) is the smallest ``n_subjects`` with power >= the
@@ -507,7 +508,7 @@ def exact_label_permutation(values: np.ndarray, labels: np.ndarray) -> tuple[flo
 
 
 @dataclass(frozen=True)
-class GroupPermutationResult(_Frame):
+class GroupPermutationResult(TidyResult):
     """Athletic vs non-athletic exact permutation tests, shape (n_rows,)."""
 
     scope: np.ndarray

@@ -8,10 +8,8 @@ claims) goes through :func:`load_responses`, which checks the file against
 
 from __future__ import annotations
 
-from dataclasses import fields
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from cyclimb.io.files import sha256
@@ -39,18 +37,6 @@ RESPONSES_SCHEMA = TableSchema("data/subject_responses.csv", (
     Column("joint", allowed=JOINTS),
     Column("response", "integer", low=0.0, low_open=True),
 ))
-
-
-class _Frame:
-    """Mixin: frozen dataclass of equal-length 1-D arrays (+ scalars) -> tidy DataFrame."""
-
-    def to_frame(self) -> pd.DataFrame:
-        """Tidy DataFrame: one column per array field; scalar fields are repeated, tuples
-        (e.g. thresholds) are left out."""
-        vals = {f.name: getattr(self, f.name) for f in fields(self)}
-        arrays = {k: v for k, v in vals.items() if isinstance(v, np.ndarray)}
-        scalars = {k: v for k, v in vals.items() if isinstance(v, (str, int, float, bool))}
-        return pd.DataFrame(arrays).assign(**scalars)
 
 
 # --------------------------------------------------------------------------- loading
