@@ -7,7 +7,6 @@
   (3.113-3.118): the consistent model.
 - :mod:`~cyclimb.model.printed`: eqs 3.19-3.112 as printed.
 - :mod:`~cyclimb.model.reach`: whether a saddle height closes the linkage.
-- :mod:`~cyclimb.model.partition`: static and kinematic parts (A.1-A.15).
 - :mod:`~cyclimb.model.solver`: the one assembly, :func:`solve`, used by every study; with
   ``keep_state=True`` it also returns the linkage state (:class:`State`) it solved.
 - :mod:`~cyclimb.model.pose`: joint positions at given crank angles, :func:`pose`, and the

@@ -1,8 +1,8 @@
 """The report's building blocks: the checkout being read, and the page blocks it becomes.
 
 A page is ``{"label", "title", "blocks", "notebooks"?}``; a block is a plain dict (so it
-serialises to JSON for the typst template unchanged). `cyclimb.report.render` writes
-each kind as MyST (HTML) and typst reads the same dicts (PDF).
+serialises to JSON for the typst template unchanged). `cyclimb.report.myst` writes
+each kind as MyST (HTML) and typst reads the same dicts (PDF, `cyclimb.report.typst_doc`).
 
 Block kinds::
 
@@ -70,6 +70,10 @@ class Context:
             config_files = [DEFAULT_CONFIG] if cfg.exists() else []
         self.config: dict = dict(config)
         self.config_files: tuple[str, ...] = tuple(config_files or ())
+
+    def models(self) -> list[str]:
+        """The models the configuration names (default: printed, then consistent)."""
+        return list(self.config.get("models") or ["printed", "consistent"])
 
     def exists(self, rel: str) -> bool:
         return (self.root / rel).is_file()

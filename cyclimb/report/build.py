@@ -3,7 +3,8 @@
 `collect` reads whatever the pipeline has made under a checkout ``root`` into pages of
 plain blocks (`cyclimb.report.blocks`): the first page with the verdict
 (`cyclimb.report.pages_front`), the model (`pages_model`), one page per figure family
-(`pages_figures`), statistics, validation, uncertainty and the explorer (`pages_results`),
+(`pages_figures`), statistics, validation, uncertainty and the explorer (`pages_statistics`,
+`pages_validation`, `pages_uncertainty`, `pages_explorer`),
 the claims (`pages_claims`), the executed notebooks and the colophon. `build_sources`
 writes them as MyST (Jupyter Book, HTML) and as JSON for the typst template
 ``report/report.typ`` (PDF); `build` runs both compilers. No result is typed in here:
@@ -19,21 +20,21 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from cyclimb.report import colophon as colophon_mod
-from cyclimb.report import render as render
 
 from . import labels, verdicts
 from .blocks import Context, bullets, config_source_names, heading, page, para, table
+from .book import jupyter_book
+from .myst import write_myst
+from .output import write_if_changed
 from .pages_claims import claims_page
+from .pages_explorer import explorer_page
 from .pages_figures import family_pages, figure_blocks, figure_table
 from .pages_front import summary_page
 from .pages_model import model_page
-from .pages_results import (
-    explorer_page,
-    published_blocks,
-    statistics_page,
-    uncertainty_page,
-    validation_page,
-)
+from .pages_statistics import statistics_page
+from .pages_uncertainty import uncertainty_page
+from .pages_validation import published_blocks, validation_page
+from .typst_doc import typst_pdf, write_typst
 
 REPORT_DIR = "report"
 __all__ = ["Context", "build", "build_sources", "collect", "figure_table", "published_blocks"]
@@ -238,8 +239,8 @@ def colophon_page(ctx: Context, col: colophon_mod.Colophon) -> dict:
     dirty = (f"{len(col.dirty)} tracked files differed from that commit: "
              + ", ".join(col.dirty) + "." if col.dirty else "The working tree matched it.")
     for name, df in (("packages", col.packages), ("inputs", col.inputs)):
-        render.write_if_changed(ctx.root / f"results/report/{name}.csv",
-                                df.to_csv(index=False, lineterminator="\n"))
+        write_if_changed(ctx.root / f"results/report/{name}.csv",
+                         df.to_csv(index=False, lineterminator="\n"))
     wanted = ctx.text("environment/requirements.in") or ""
     top = {ln.split("<")[0].split("=")[0].strip().lower().replace("_", "-")
            for ln in wanted.splitlines() if ln.strip() and not ln.startswith("#")}
@@ -292,8 +293,8 @@ def build_sources(root: str | os.PathLike, src: str | os.PathLike, *,
     meta = {"title": "Does the thesis reproduce?", "date": col.date,
             "commit": col.commit or "not a git checkout"}
     src = Path(src)
-    render.write_myst(ctx, pages, src, meta)
-    render.write_typst(ctx, pages, src, meta)
+    write_myst(ctx, pages, src, meta)
+    write_typst(ctx, pages, src, meta)
     return {"meta": meta, "pages": pages, "epoch": col.epoch}
 
 
@@ -316,8 +317,8 @@ def build(root: str | os.PathLike = ".", *, src: str | os.PathLike | None = None
     info = build_sources(root, src, config=config, config_files=config_files)
     made = {}
     if html:
-        made["html"] = render.jupyter_book(src, out, strict=strict)
+        made["html"] = jupyter_book(src, out, strict=strict)
     if pdf:
-        made["pdf"] = render.typst_pdf(root, src, out / "_build" / "report.pdf",
-                                       epoch=info["epoch"], strict=strict)
+        made["pdf"] = typst_pdf(root, src, out / "_build" / "report.pdf",
+                                epoch=info["epoch"], strict=strict)
     return made

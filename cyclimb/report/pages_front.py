@@ -28,7 +28,7 @@ from .blocks import (
     ref,
     table,
 )
-from .pages_results import published_counts
+from .pages_validation import published_counts
 
 #: Claims behind the headline findings (ids of ``data/claims.csv``).
 OPTIMUM_CLAIMS = ("C4.5-02", "C4.5-03", "C4.5-06")  # knee at 50 rpm, hip at 64, optimum

@@ -6,6 +6,7 @@ import pytest
 from cyclimb.model import dynamics, kinematics, mass_centres, printed
 from cyclimb.model.kinematics import cross
 from tests.model import second_formulation as dynamics_global
+from tests.model.partition import static_kinematic
 from tests.model.states import full_state
 
 OMEGA = 2 * np.pi * 64 / 60
@@ -123,10 +124,8 @@ def test_printed_moments_fail_the_power_balance(geo, mass, bike, seg):
 
 def test_static_plus_kinematic_partition_is_the_total(geo, mass, bike, seg, angles):
     # eq. A.4, exact by linearity of the Newton-Euler equations in load and mass.
-    from cyclimb.model import partition
-
     lk, mc, F_P, L = full_state(angles, OMEGA, 4.6, 5.0, 0.0, geo, mass, bike, seg)
-    p = partition.static_kinematic(lk, mc, F_P, 5.0, g=bike.g, **mass)
+    p = static_kinematic(lk, mc, F_P, 5.0, g=bike.g, **mass)
     for j in ("ankle", "knee", "hip"):
         total = getattr(L, j).total
         parts = getattr(p.static, j).total + getattr(p.kinematic, j).total

@@ -7,7 +7,8 @@ import pandas as pd
 
 from cyclimb.report.blocks import Context
 from cyclimb.report.pages_front import headline_evidence
-from cyclimb.report.pages_results import statistics_page, uncertainty_page
+from cyclimb.report.pages_statistics import statistics_page
+from cyclimb.report.pages_uncertainty import uncertainty_page
 
 REPO = Path(__file__).resolve().parents[2]
 

@@ -8,6 +8,7 @@ animation outputs (those must show as "not built"). One build (HTML and PDF) is 
 from __future__ import annotations
 
 import csv
+import io
 import json
 import os
 import re
@@ -23,8 +24,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from cyclimb.io.files import REPO_DIR, sha256  # noqa: E402
+from cyclimb.report import book, myst, pdf_glyphs, typst_doc  # noqa: E402
 from cyclimb.report import build as report  # noqa: E402
-from cyclimb.report import render as report_render
+from cyclimb.report.output import ReportBuildError  # noqa: E402
+from tests.report import pdfcheck  # noqa: E402
 
 EPOCH = 1700000000  # 2023-11-14 22:13:20 UTC
 FIXTURE_FIGURES = ("fig3_01", "fig4_01a", "fig4_66", "fig7_01")
@@ -48,21 +51,23 @@ def _claims_results(root: Path) -> dict:
     """Synthetic results for every claim of the real ledger: known verdict counts.
 
     printed: the first 30 claims reproduce, the rest do not (one reading, 100 %);
-    consistent: 100 % cannot be tested; at 80 % (its default reading, the highest it
-    reaches) the first 20 reproduce, the next 10 are partly, the rest do not; at 72 %
-    claim 0 is partly (a reading that changes the verdict).
+    consistent: 100 % cannot be tested; at 80 % (its default reading, marked
+    ``default_reading``) the first 20 reproduce, the next 10 are partly, the rest do not;
+    at 72 % claim 0 is partly (a reading that changes the verdict).
     """
     with (REPO_DIR / "data" / "claims.csv").open(newline="", encoding="utf-8") as fh:
         ids = [r["id"] for r in csv.DictReader(fh)]
-    rows = ["claim_id,model,reading,figure_saddle_pct,value,verdict"]
+    rows = ["claim_id,model,reading,options,figure_saddle_pct,default_reading,value,verdict,"
+            "substitution"]
     for i, cid in enumerate(ids):
-        rows.append(f"{cid},printed,defaults; saddle_pct=100,100,x=1 (all 5),"
-                    + ("reproduces" if i < 30 else "does not"))
-        rows.append(f"{cid},consistent,defaults; saddle_pct=100,100,,cannot be tested here")
+        rows.append(f"{cid},printed,defaults; saddle_pct=100,defaults,100,True,x=1 (all 5),"
+                    + ("reproduces" if i < 30 else "does not") + ",")
+        rows.append(f"{cid},consistent,defaults; saddle_pct=100,defaults,100,False,,"
+                    "cannot be tested here,")
         v80 = "reproduces" if i < 20 else "partly" if i < 30 else "does not"
-        rows.append(f"{cid},consistent,defaults; saddle_pct=80,80,x=2,{v80}")
-        rows.append(f"{cid},consistent,defaults; saddle_pct=72,72,x=3,"
-                    + ("partly" if i == 0 else v80))
+        rows.append(f"{cid},consistent,defaults; saddle_pct=80,defaults,80,True,x=2,{v80},")
+        rows.append(f"{cid},consistent,defaults; saddle_pct=72,defaults,72,False,x=3,"
+                    + ("partly" if i == 0 else v80) + ",")
     _write(root / "results/claims/claims_results.csv", "\n".join(rows) + "\n")
     return {"ids": ids, "printed": {"reproduces": 30, "does not": len(ids) - 30},
             "consistent": {"reproduces": 20, "partly": 10, "does not": len(ids) - 30}}
@@ -375,7 +380,7 @@ def test_colophon(built):
 
 def test_html_loads_nothing_remote(built):
     _, made, _ = built
-    assert report_render.external_resources(made["html"].parent) == []
+    assert book.external_resources(made["html"].parent) == []
 
 
 def _query(src: Path, root: Path, selector: str):
@@ -389,7 +394,7 @@ def test_pdf_pages_figures_and_glyphs(built):
     root, made, expect = built
     data = made["pdf"].read_bytes()
     src = root / "results/report_src"
-    n_pages = report_render.pdf_pages(data)
+    n_pages = pdfcheck.page_count(made["pdf"])
     (typst_pages,) = [m["value"] for m in _query(src, root, "<report-pages>")]
     assert n_pages == typst_pages
     sections = [m["value"] for m in _query(src, root, "<report-section>")]
@@ -404,7 +409,7 @@ def test_pdf_pages_figures_and_glyphs(built):
     assert {f"fig-{f.replace('_', '-')}" for f in FIXTURE_FIGURES} <= figures
     images = [m["value"] for m in _query(src, root, "<report-image>")]
     assert sorted(images) == sorted("/" + r for r in expect["drawn"])
-    assert report_render.pdf_notdef(data) == 0
+    assert pdf_glyphs.pdf_notdef(data) == 0
     assert {"model", "claims"} <= set(labels) and labels[0] == "index"
     if shutil.which("pdfinfo"):  # an independent reader, where poppler is installed
         import subprocess
@@ -415,8 +420,6 @@ def test_pdf_pages_figures_and_glyphs(built):
 
 def test_pdf_has_no_overprinted_or_overfull_text(built):
     """Glyph boxes of every page: none printed over another, none off the page."""
-    from cyclimb.report import pdfcheck
-
     _, made, _ = built
     assert pdfcheck.overprinted(made["pdf"]) == []
 
@@ -424,8 +427,6 @@ def test_pdf_has_no_overprinted_or_overfull_text(built):
 def test_overprint_detector_finds_overprinted_and_overfull_text(tmp_path):
     """The check can fail: two texts placed on one spot, and a word run off the page."""
     import typst
-
-    from cyclimb.report import pdfcheck
 
     (tmp_path / "t.typ").write_text(
         '#set text(font: "Libertinus Serif")\nFirst line of text.\n'
@@ -451,15 +452,15 @@ def test_notdef_detector_finds_a_missing_glyph(tmp_path):
     bad = typst.compile(str(tmp_path / "t.typ"), ignore_system_fonts=True)
     (tmp_path / "t.typ").write_text('#set text(font: "Libertinus Serif")\nok θ ≥ μ² ok\n')
     good = typst.compile(str(tmp_path / "t.typ"), ignore_system_fonts=True)
-    assert report_render.pdf_notdef(bad) == 1
-    assert report_render.pdf_notdef(good) == 0
-    assert report_render.pdf_pages(good) == 1
+    assert pdf_glyphs.pdf_notdef(bad) == 1
+    assert pdf_glyphs.pdf_notdef(good) == 0
+    assert pdfcheck.page_count(io.BytesIO(good)) == 1
 
 
 def test_typst_warning_fails_a_strict_build(tmp_path):
     (tmp_path / "report.typ").write_text('#set text(font: "No Such Font")\nx\n')
-    with pytest.raises(report_render.ReportBuildError, match="unknown font"):
-        report_render.typst_pdf(tmp_path, tmp_path, tmp_path / "r.pdf", epoch=0)
+    with pytest.raises(ReportBuildError, match="unknown font"):
+        typst_doc.typst_pdf(tmp_path, tmp_path, tmp_path / "r.pdf", epoch=0)
     assert not (tmp_path / "r.pdf").exists()
 
 
@@ -497,7 +498,7 @@ def test_markdown_escape_round_trips():
             return
         import html
 
-        out = md.renderInline(report_render.esc(s))
+        out = md.renderInline(myst.esc(s))
         assert html.unescape(out) == s
 
     check()
@@ -506,15 +507,13 @@ def test_markdown_escape_round_trips():
 def test_notdef_count_skips_image_pixels():
     import zlib
 
-    from cyclimb.report import render
-
     fake = zlib.compress(b"BT (\0\0\0A) Tj ET")  # glyph 0 then glyph 0x0041
     image = b"5 0 obj\n<</Type/XObject/Subtype/Image/Length 9>>\nstream\n" + fake + \
         b"\nendstream\nendobj\n"
     content = b"6 0 obj\n<</Length 9>>\nstream\n" + fake + b"\nendstream\nendobj\n"
     # raw pixels can hold "BT", "(" and zero bytes; only page content counts
-    assert render.pdf_notdef(image) == 0
-    assert render.pdf_notdef(content) == 1
+    assert pdf_glyphs.pdf_notdef(image) == 0
+    assert pdf_glyphs.pdf_notdef(content) == 1
 
 
 def test_published_values_lead_and_closing_note(tmp_path):
@@ -570,8 +569,6 @@ def test_published_values_lead_and_closing_note(tmp_path):
 
 def test_pdf_tables_fit_the_text_block(built):
     """No table rule or cell text of the PDF reaches past the text block."""
-    from cyclimb.report import pdfcheck
-
     _, made, _ = built
     assert pdfcheck.past_text_block(made["pdf"]) == []
 
@@ -580,8 +577,6 @@ def test_text_block_check_finds_a_table_wider_than_the_text(tmp_path):
     """The width check can fail: a three-column table of 8 cm columns on an A4 page with the
     report's margins; the same table in fractional columns passes."""
     import typst
-
-    from cyclimb.report import pdfcheck
 
     head = '#set page(paper: "a4", margin: (x: 1.8cm, y: 2cm))\n' \
         '#set text(font: "Libertinus Serif")\n'

@@ -1,5 +1,5 @@
-"""Static and kinematic partition of the joint moments (appendix A.1-A.15, after Hull & Jorge
-1985).
+"""Test helper: the static and kinematic partition of the joint moments (appendix
+A.1-A.15, after Hull & Jorge 1985).
 
 ``M_i = M_i^static + M_i^kinematic`` (eq. A.4), i = ankle, knee, hip, where the static part
 is due to the pedal load alone on a massless limb (A.11-A.15) and the kinematic part is due

@@ -1,4 +1,4 @@
-"""Is the PDF readable? Overprinted and overfull text, found from the glyphs' positions.
+"""Test helper: is the PDF readable? Overprinted and overfull text, from the glyphs' positions.
 
 typst warns about some layout problems but not about text that runs out of a table cell
 into its neighbour, or off the page. `overprinted` reads every glyph's box with
@@ -6,7 +6,8 @@ pdfplumber (pdfminer) and reports, per page, glyphs whose boxes overlap another 
 (two texts printed over each other) and glyphs outside the page. `past_text_block`
 reports tables (their rules and cell text) and any other text wider than the text block
 of ``report/report.typ`` (the page less its side margins, `MARGIN_X_PT`). Figures
-embedded as images carry no text, so only the report's own text is checked.
+embedded as images carry no text, so only the report's own text is checked. `page_count`
+counts the pages as pdfplumber reads them (a reader independent of typst).
 """
 
 from __future__ import annotations
