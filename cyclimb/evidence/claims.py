@@ -32,6 +32,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from cyclimb.evidence.claim_values import format_values, substitution_text
+
 # CheckValue and Tables, the checks' output and input, are public here too.
 from cyclimb.evidence.claims_checks import CHECKS, SPECIAL_CHECKS, CheckValue, Tables  # noqa: F401
 from cyclimb.evidence.curve_features import circular_distance
@@ -202,30 +204,8 @@ def _which(labels, mask):
     return ", ".join(lab for lab, m in zip(labels, mask, strict=True) if m)
 
 
-def format_values(cv: CheckValue, digits=4) -> str:
-    """``name=v (label), ...``; a value shared by every condition is written once."""
-    parts = []
-    for name, v in cv.values.items():
-        v = np.atleast_1d(np.asarray(v, float))
-        txt = [f"{x:.{digits}g}" for x in v]
-        if len(set(txt)) == 1 and len(txt) > 1:
-            parts.append(f"{name}={txt[0]} (all {len(txt)})")
-        else:
-            pairs = zip(txt, cv.labels, strict=True)
-            parts.append(f"{name}=" + ", ".join(f"{t} ({lab})" for t, lab in pairs))
-    return "; ".join(parts)
-
-
 #: Label of each model's default options in ``tables_by_model_and_reading``.
 DEFAULTS_LABEL = "defaults"
-
-
-def substitution_text(pairs) -> str:
-    """``saddle 100 % computed at 99.4 % (nearest reachable, E-REACH)`` or ``""``."""
-    if not pairs:
-        return ""
-    return ("saddle " + ", ".join(f"{t:g} % computed at {c:g} %" for t, c in sorted(pairs))
-            + " (nearest reachable height, E-REACH)")
 
 
 def evaluate(claims: pd.DataFrame, tables_by_model_and_reading: dict,

@@ -1,14 +1,13 @@
-"""Claim verdicts as the report states them: one verdict per claim and model.
+"""Claim verdicts as the report states them: one verdict per claim and model, in words.
 
-``results/claims/claims_results.csv`` has one row per claim x model x reading (the
-saddle height the thesis leaves unstated for its crank-speed figures is tried at 100 %
-and at 72, 75, 80 %). The report states each model under its **default reading**: the row
-the results mark ``default_reading`` (the pipeline's rule, ``results/sweeps/default_rule.csv``),
-or, in results without that column, the saddle height of the headline figure
-(``results/report/headline_conditions.csv``: the figure default where the model reaches
-it, else the highest swept height it reaches); and it says where another reading gives
-another verdict.
-Claims that need no saddle height have one reading ("as stated").
+Which verdict is of record is evidence (`cyclimb.evidence.claim_verdicts`): per claim and
+model the row of ``results/claims/claims_results.csv`` marked ``default_reading`` (the
+pipeline's rule, ``results/sweeps/default_rule.csv``), and apart the other readings whose
+verdict differs. The saddle height the thesis leaves unstated for its crank-speed figures
+is tried at 100 % and at 72, 75, 80 %; claims that need no saddle height have one reading
+("as stated"). This module states them: each verdict with its value in words, the height
+it was computed at (``results/report/headline_conditions.csv``), and the readings that
+give another verdict; the verdict glossary and the counts.
 """
 
 from __future__ import annotations
@@ -17,16 +16,19 @@ import re
 
 import pandas as pd
 
+from cyclimb.evidence.claim_verdicts import (
+    DIFFERING_COLUMNS,
+    VERDICT_COLUMNS,
+    claim_verdicts,
+    differing_readings,
+)
+from cyclimb.evidence.claims import APART, VERDICTS
 from cyclimb.figures.report_figures import saddle_words
 
 from . import words
 from .blocks import Context, badge
 from .refs import named_figures
 
-VERDICTS = ("reproduces", "partly", "does not", "at the grid edge", "not diagnostic",
-            "cannot be tested here")
-#: Verdicts counted apart: the claim is no test of the model here.
-APART = ("not diagnostic", "cannot be tested here")
 #: Verdict words, defined once (the glossary of the first page).
 GLOSSARY = {
     "reproduces": "every clause of the claim's criterion (written before anything was "
@@ -101,9 +103,15 @@ def saddle_text(ctx: Context, models) -> dict[str, str]:
     return {m: saddle_words(thesis[m], computed[m]).removeprefix("saddle ") for m in models}
 
 
-def _pct(reading: str) -> float | None:
-    m = re.search(r"saddle_pct=([\d.]+)", str(reading))
-    return float(m.group(1)) if m else None
+def verdict_tables(ctx: Context) -> tuple[pd.DataFrame, pd.DataFrame] | None:
+    """The claims' verdicts of record and the readings that differ from them
+    (`cyclimb.evidence.claim_verdicts`), from ``results/claims/claims_results.csv``;
+    None when the pipeline has not written it."""
+    res = ctx.csv("results/claims/claims_results.csv", dtype=str)
+    if res is None:
+        return None
+    res = res.fillna("")
+    return claim_verdicts(res), differing_readings(res)
 
 
 def claim_table(ctx: Context) -> tuple[pd.DataFrame, list[str]] | None:
@@ -114,70 +122,66 @@ def claim_table(ctx: Context) -> tuple[pd.DataFrame, list[str]] | None:
     ``<model>_short`` (it in one phrase, `cyclimb.report.words.short_value`),
     ``<model>_detail`` (a list of lines: each measure, the height computed, and the other
     readings that change the verdict, in words) and ``<model>_other`` (how many other
-    readings change the verdict, in words; empty when none does). Claims missing from the
-    results are ``not tested``. Returns None without the ledger; else the table and the
-    models.
+    readings change the verdict, in words; empty when none does). The verdict is the
+    default reading's (`verdict_tables`). Claims missing from the results are ``not
+    tested``. Returns None without the ledger; else the table and the models.
     """
     text = ctx.csv("data/claims.csv", dtype=str)
     if text is None or "id" not in text:
         return None
     text = text.fillna("")
-    res = ctx.csv("results/claims/claims_results.csv", dtype=str)
-    res = res.fillna("") if res is not None else pd.DataFrame(
-        columns=["claim_id", "model", "reading", "value", "verdict"])
-    models = list(dict.fromkeys(res["model"])) or list(ctx.config.get("models") or [])
-    saddle = default_saddle(ctx, models)
+    got = verdict_tables(ctx)
+    verdicts, differing = got if got is not None else (
+        pd.DataFrame(columns=list(VERDICT_COLUMNS)), pd.DataFrame(columns=list(DIFFERING_COLUMNS)))
+    models = list(dict.fromkeys(verdicts["model"])) or list(ctx.config.get("models") or [])
     out = text[["id", "section", "claim", "thesis_value"]].copy()
     out["group"] = out["section"].map(section_of)
     out["figures"] = out["section"].map(lambda s: sorted(named_figures(s)))
-    by = {k: g for k, g in res.groupby(["claim_id", "model"], sort=False)}
+    by = {(r.claim_id, r.model): r for r in verdicts.itertuples()}
+    other = {k: g for k, g in differing.groupby(["claim_id", "model"], sort=False)}
     for m in models:
         cols: dict[str, list] = {k: [] for k in ("verdict", "value", "short", "detail",
                                                  "other")}
         for cid in out["id"]:
-            g = by.get((cid, m))
-            if g is None or g.empty:
+            row = by.get((cid, m))
+            if row is None:
                 for k, empty in (("verdict", "not tested"), ("value", ""), ("short", ""),
                                  ("detail", []), ("other", "")):
                     cols[k].append(empty)
                 continue
-            pcts = g["reading"].map(_pct)
-            if "default_reading" in g:  # the results mark each model's default reading
-                pick = g[g["default_reading"].str.lower() == "true"]
-            else:
-                pick = g[pcts == saddle[m]]
-            row = (pick if not pick.empty else g).iloc[0]
-            v = str(row["value"])
-            detail = words.detail_lines(v)
-            sub = str(row.get("substitution", "") or "")
-            if sub:
-                detail.append(_substitution_words(sub))
-            rest = g[g.index != row.name]
-            diff: dict[str, dict[str, list[float]]] = {}
-            for r, p in zip(rest.itertuples(), pcts[rest.index], strict=True):
-                if r.verdict != row["verdict"]:
-                    opts = "; ".join(x for x in str(r.reading).split(";")
-                                     if "saddle_pct=" not in x)
-                    diff.setdefault(r.verdict, {}).setdefault(opts, []).append(p)
-            for verdict, readings in diff.items():
-                detail.append(f"{verdict.capitalize()} under " + "; ".join(
-                    _reading_at(o, ps) for o, ps in readings.items()) + ".")
-            n_other = sum(len(ps) for r in diff.values() for ps in r.values())
-            cols["verdict"].append(row["verdict"])
-            cols["value"].append(v)
-            cols["short"].append(words.short_value(v))
+            detail = words.detail_lines(row.value)
+            if row.substitution:
+                detail.append(_substitution_words(row))
+            diff = other.get((cid, m))
+            n_other = 0 if diff is None else len(diff)
+            if n_other:
+                for verdict, g in diff.groupby("verdict", sort=False):
+                    detail.append(f"{verdict.capitalize()} under " + "; ".join(
+                        _reading_at(o, h["figure_saddle_pct"])
+                        for o, h in g.groupby(_reading_options(g), sort=False)) + ".")
+            cols["verdict"].append(row.verdict)
+            cols["value"].append(row.value)
+            cols["short"].append(words.short_value(row.value))
             cols["detail"].append(detail)
-            cols["other"].append(
-                "" if not n_other else f"{n_other} of {len(rest)} other readings differ")
+            cols["other"].append("" if not n_other else
+                                 f"{n_other} of {row.n_other_readings} other readings differ")
         for k, vals in cols.items():
             out[f"{m}_{k}"] = vals
     return out.reset_index(drop=True), models
 
 
+def _reading_options(rows: pd.DataFrame) -> pd.Series:
+    """Each reading's options label, ``"; as stated"`` added where it was tried at the
+    claim's stated conditions (no saddle height of the crank-speed figures)."""
+    stated = rows["figure_saddle_pct"].isna()
+    return rows["options"].astype(str).where(~stated, rows["options"].astype(str)
+                                             + "; as stated")
+
+
 def _reading_at(options: str, pcts) -> str:
     """Options of a reading in words with the saddle heights it was tried at:
     ``"the default reading at 72 and 75 %"``."""
-    known = sorted({float(p) for p in pcts if p is not None})
+    known = sorted({float(p) for p in pcts if pd.notna(p)})
     at = (" at " + ", ".join(f"{p:g}" for p in known[:-1]) + (" and " if len(known) > 1
                                                                 else "")
           + f"{known[-1]:g} %") if known else ""
@@ -185,14 +189,13 @@ def _reading_at(options: str, pcts) -> str:
     return ("the default reading" if what == "default reading" else what) + at
 
 
-def _substitution_words(text: str) -> str:
-    """``"saddle 100 % computed at 99.4 % (nearest reachable height, E-REACH)"`` ->
-    ``"Computed at 99.4 %, the nearest the linkage reaches to 100 % (erratum E-REACH)."``"""
-    m = re.match(r"saddle ([\d.]+) % computed at ([\d.]+) %", text)
-    if not m:
-        return text[:1].upper() + text[1:] + "."
-    return (f"Computed at {saddle_words(float(m.group(1)), float(m.group(2)))[7:]} "
-            "(erratum E-REACH).")
+def _substitution_words(row) -> str:
+    """``"Computed at 99.4 %, the nearest the linkage reaches to 100 % (erratum
+    E-REACH)."``; a substitution without heights as the results write it."""
+    if pd.isna(row.saddle_thesis_pct):
+        return row.substitution[:1].upper() + row.substitution[1:] + "."
+    return (f"Computed at {saddle_words(row.saddle_thesis_pct, row.saddle_computed_pct)[7:]}"
+            " (erratum E-REACH).")
 
 
 def counts(claims: pd.DataFrame, models) -> pd.DataFrame:

@@ -1,16 +1,18 @@
 """Pipeline values in words, for the report's prose and claim rows.
 
-The option and reading names come from `cyclimb.model.labels` (one place for every page
-and control); this module turns the claim checks' measured values
-(``results/claims/claims_results.csv`` column ``value``: ``"ratio_pct=0.01187 (ankle 10
-rpm, 0 m/s^2, 100 %), 0.2968 (...); spread_pct=2.0 (all 5)"``) into a short phrase
-("ratio 0.012 to 2 % over 5 conditions") and a detail list, with each measure named in
-words and its unit written out.
+The option and reading names come from `cyclimb.report.labels` (one place for every page
+and control); this module turns the claim checks' measured values (the measures of
+``results/claims/claims_results.csv`` column ``value``, as
+`cyclimb.evidence.claim_values.parse_values` reads them) into a short phrase ("ratio
+0.012 to 2 % over 5 conditions") and a detail list, with each measure named in words and
+its unit written out.
 """
 
 from __future__ import annotations
 
 import re
+
+from cyclimb.evidence.claim_values import parse_values
 
 from . import labels
 
@@ -41,8 +43,6 @@ MEASURE_WORDS = {
 }
 UNITS = {"pct": "%", "deg": "deg", "rpm": "rpm", "Nm": "N m", "N": "N", "s": "s"}
 
-_MEASURE = re.compile(r"(?:^|;\s*)([A-Za-z_][A-Za-z_0-9]*)=")
-
 
 def measure_words(name: str) -> tuple[str, str]:
     """A measure name in words and its unit: ``"ratio_pct"`` -> ``("ratio", "%")``."""
@@ -58,28 +58,6 @@ def measure_words(name: str) -> tuple[str, str]:
     words = re.sub(r"\babs rel\b", "size of relative", words)
     words = re.sub(r"\brel\b", "relative", words)
     return words, unit
-
-
-def parse_value(value: str) -> list[tuple[str, list[tuple[str, str]]]]:
-    """``"a_pct=1 (x), 2 (y); b=True (all 5)"`` -> ``[("a_pct", [("1", "x"), ("2", "y")]),
-    ("b", [("True", "all 5")])]``. Text that is not ``name=...`` is one unnamed measure."""
-    text = str(value or "").strip()
-    if not text:
-        return []
-    starts = list(_MEASURE.finditer(text))
-    if not starts or starts[0].start() != 0:
-        return [("", [(text, "")])]
-    out = []
-    for k, m in enumerate(starts):
-        end = starts[k + 1].start() if k + 1 < len(starts) else len(text)
-        body = text[m.end():end].strip().rstrip(";").strip()
-        items = []
-        for part in re.findall(r"([^,()]+?)\s*(?:\(([^()]*)\))?\s*(?:,|$)", body):
-            v, cond = part[0].strip(), part[1].strip()
-            if v or cond:
-                items.append((v, cond))
-        out.append((m.group(1), items))
-    return out
 
 
 def _number(text: str) -> float | None:
@@ -102,13 +80,12 @@ def short_value(value: str, *, measures: int = 2) -> str:
     """The model's value in one phrase: each of the first ``measures`` measures in words
     with its value, or its range over the conditions tested."""
     parts = []
-    for name, items in parse_value(value)[:measures]:
-        words, unit = measure_words(name) if name else ("", "")
+    for m in parse_values(value)[:measures]:
+        words, unit = measure_words(m.name) if m.name else ("", "")
         unit = f" {unit}" if unit else ""
-        vals = [v for v, _ in items]
+        vals = list(m.values)
         nums = [_number(v) for v in vals]
-        n_cond = sum(int(m.group(1)) if (m := re.fullmatch(r"all (\d+)", c)) else 1
-                     for _, c in items) if items else 0
+        n_cond = sum(m.n_conditions)
         if vals and all(x is not None for x in nums):
             lo, hi = min(nums), max(nums)
             shown = _fmt(lo) + unit if lo == hi else f"{_fmt(lo)} to {_fmt(hi)}{unit}"
@@ -125,11 +102,12 @@ def short_value(value: str, *, measures: int = 2) -> str:
 def detail_lines(value: str) -> list[str]:
     """Every measure of ``value`` in words, one line each, with each condition."""
     out = []
-    for name, items in parse_value(value):
-        words, unit = measure_words(name) if name else ("value", "")
+    for m in parse_values(value):
+        words, unit = measure_words(m.name) if m.name else ("value", "")
         unit = f" {unit}" if unit else ""
         vals = ", ".join(f"{_word_value(v)}{unit if _number(v) is not None else ''}"
-                         + (f" ({c})" if c else "") for v, c in items)
+                         + (f" ({c})" if c else "") for v, c in zip(m.values, m.conditions,
+                                                                    strict=True))
         out.append(f"{words[:1].upper()}{words[1:]}: {vals}")
     return out
 
