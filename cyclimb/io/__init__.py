@@ -1,13 +1,17 @@
 """Layer 0, files: the project's data tables, hashes, atomic writes, pinned downloads.
 
-- :mod:`cyclimb.io.files`: ``data/`` tables (Table 4.1, eqs 3.113-3.116, anthropometry),
+Modules
+-------
+- :mod:`~cyclimb.io.files`: ``data/`` tables (Table 4.1, eqs 3.113-3.116, anthropometry),
   sha256, write-then-rename (:func:`atomic_path`) and tidy CSV output.
-- :mod:`cyclimb.io.external`: the measured pedalling data, fetched from their pinned
+- :mod:`~cyclimb.io.external`: the measured pedalling data, fetched from their pinned
   public addresses (or a local mirror) with sha256 checks.
-- :mod:`cyclimb.io.published_values`: ``data/published_values.csv``, read for the study and
-  the evidence alike.
-- :mod:`cyclimb.io.json_schema`: JSON-schema validators (config, reference curves),
+- :mod:`~cyclimb.io.published_values`: ``data/published_values.csv``, the one reader of
+  the published values' table.
+- :mod:`~cyclimb.io.json_schema`: JSON-schema validators (config, reference curves),
   loaded without jsonschema's slow optional "iri" checker.
+- :mod:`~cyclimb.io.schema`: declarative table schemas, one per data file, checked when
+  the file is read.
 
 May import: the standard library, numpy, pandas and jsonschema. No other ``cyclimb`` layer.
 """

@@ -1,10 +1,13 @@
 """Layer 1, the model: thesis chapter 3 and the appendix, from conditions to joint moments.
 
+Modules
+-------
 - :mod:`~cyclimb.model.params`: rider, bicycle and the options the thesis leaves open.
-- :mod:`~cyclimb.model.bicycle` (eqs 3.1-3.16), :mod:`~cyclimb.model.kinematics`
-  (3.17-3.78), :mod:`~cyclimb.model.mass_centres` (3.79-3.90),
-  :mod:`~cyclimb.model.dynamics` (3.91-3.112), :mod:`~cyclimb.model.anthropometry`
-  (3.113-3.118): the consistent model.
+- :mod:`~cyclimb.model.bicycle`: bicycle motion and pedal load (eqs 3.1-3.16).
+- :mod:`~cyclimb.model.kinematics`: the five-bar linkage (3.17-3.78).
+- :mod:`~cyclimb.model.mass_centres`: segment centres of mass (3.79-3.90).
+- :mod:`~cyclimb.model.dynamics`: joint loads of the consistent model (3.91-3.112).
+- :mod:`~cyclimb.model.anthropometry`: segment lengths and inertias (3.113-3.118).
 - :mod:`~cyclimb.model.printed`: eqs 3.19-3.112 as printed.
 - :mod:`~cyclimb.model.reach`: whether a saddle height closes the linkage.
 - :mod:`~cyclimb.model.solver`: the one assembly, :func:`solve`, used by every study; with

@@ -1,19 +1,37 @@
 """Layer 2, studies: the model run over the thesis's conditions, written as tidy tables.
 
-Sweeps over crank speed, acceleration, saddle height and friction
-(:mod:`~cyclimb.studies.sweeps`), constant mean crank power
-(:mod:`~cyclimb.studies.constant_power`), measured pedal loads
-(:mod:`~cyclimb.studies.measured`; the data sets: :mod:`~cyclimb.studies.measured_data`),
-loads scaled to a power
-(:mod:`~cyclimb.studies.scaled_loads`), joint powers and work
-(:mod:`~cyclimb.studies.joint_power`), the model's values for published studies
-(:mod:`~cyclimb.studies.published_study`, with its loads and readings:
-:mod:`~cyclimb.studies.published_loads`, :mod:`~cyclimb.studies.published_readings`), input
-uncertainty and sensitivity
-(:mod:`~cyclimb.studies.uncertainty`, :mod:`~cyclimb.studies.sensitivity`, with the rows
-they are read against, :mod:`~cyclimb.studies.uncertainty_reference`) and the
-one-rider fit (:mod:`~cyclimb.studies.fit`); the options in words
-(:mod:`~cyclimb.studies.option_words`). Every study calls :func:`cyclimb.model.solve`.
+Every study calls :func:`cyclimb.model.solve`.
+
+Modules
+-------
+- :mod:`~cyclimb.studies.sweeps`: sweeps over crank speed, acceleration, saddle height and
+  friction.
+- :mod:`~cyclimb.studies.reading_sweeps`: the sweep tables under every other reading of
+  the options, for the claims.
+- :mod:`~cyclimb.studies.affine`: thesis averages of a moment affine in a condition.
+- :mod:`~cyclimb.studies.constant_power`: constant mean crank power (Redfield & Hull 1986).
+- :mod:`~cyclimb.studies.measured`: the model driven by measured pedal loads.
+- :mod:`~cyclimb.studies.measured_data`: the one catalogue of the measured pedal-load data
+  sets, fetched.
+- :mod:`~cyclimb.studies.scaled_loads`: pedal loads scaled to a mean crank power.
+- :mod:`~cyclimb.studies.joint_power`: joint powers, work and the extensor/flexor split.
+- :mod:`~cyclimb.studies.poses`: joint positions over one revolution, for drawings.
+- :mod:`~cyclimb.studies.model_tables`: tables of the model itself: reachable saddle
+  heights per reading, every option's default, the Table 4.1 rider's segments, the
+  averages at the subjects' saddle heights.
+- :mod:`~cyclimb.studies.published_study`: the model's values for published studies.
+- :mod:`~cyclimb.studies.published_loads`: their pedal loads, with where their cadence and
+  power come from.
+- :mod:`~cyclimb.studies.published_readings`: their saddle and foot readings.
+- :mod:`~cyclimb.studies.uncertainty`: Monte Carlo propagation of the unstated inputs.
+- :mod:`~cyclimb.studies.sensitivity`: Sobol indices of the averages and optima.
+- :mod:`~cyclimb.studies.uncertainty_reference`: the rows the uncertainty figures are read
+  against: the sampling rule's exclusions and the Table 4.1 rider at the reference
+  condition.
+- :mod:`~cyclimb.studies.fit`: one rider's reach, joint moments and bike-fit rules.
+- :mod:`~cyclimb.studies.fit_text`: the plain-text report of ``cyclimb fit``.
+- :mod:`~cyclimb.studies.option_words`: the options the thesis leaves open, in words (one
+  vocabulary for every reader).
 
 May import: :mod:`cyclimb.model`, :mod:`cyclimb.io`.
 """

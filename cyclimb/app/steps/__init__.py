@@ -4,14 +4,18 @@ Each step is a function ``step(settings, inputs, outputs)``: ``settings`` the ru
 (from the configuration, with the job's wildcards), ``inputs`` and ``outputs`` the rule's
 named files (a path, or a list of paths). :mod:`cyclimb.app.pipeline` runs them by name
 (``python -m cyclimb.app.pipeline STEP JOB``). A rule's code inputs are the modules its
-step's module imports, so each module imports only the studies its steps run:
-:mod:`~cyclimb.app.steps.sweeps` (sweep tables and the model's tables),
-:mod:`~cyclimb.app.steps.constant_power`, :mod:`~cyclimb.app.steps.measured` and
-:mod:`~cyclimb.app.steps.published` (the validation studies),
-:mod:`~cyclimb.app.steps.animation` (the linkage GIF),
-:mod:`~cyclimb.app.steps.uncertainty` (Monte Carlo chunks, their merge, Sobol indices),
-:mod:`~cyclimb.app.steps.figures` (the both-models overlays, the figure index),
-:mod:`~cyclimb.app.steps.report` (the HTML and PDF report).
+step's module imports, so each module imports only the studies its steps run.
+
+Modules
+-------
+- :mod:`~cyclimb.app.steps.sweeps`: sweep tables and the model's tables.
+- :mod:`~cyclimb.app.steps.constant_power`: the constant-power validation study.
+- :mod:`~cyclimb.app.steps.measured`: the measured-load validation study.
+- :mod:`~cyclimb.app.steps.published`: the published-values validation study.
+- :mod:`~cyclimb.app.steps.animation`: the linkage over one revolution as a GIF.
+- :mod:`~cyclimb.app.steps.uncertainty`: Monte Carlo chunks, their merge, Sobol indices.
+- :mod:`~cyclimb.app.steps.figures`: the both-models overlays, the figure index.
+- :mod:`~cyclimb.app.steps.report`: the HTML and PDF report.
 """
 
 
