@@ -86,7 +86,7 @@ def test_colour_mode_recovers_sine_beside_a_second_curve(tmp_path):
     x_cal, y_cal = draw(png, curves=((sine, "red"), (lambda x: -sine(x) / 2, "blue")))
     x, y = digitise_colour(read_image(png), x_cal=x_cal, y_cal=y_cal, rgb=(255, 0, 0))
     y_range = SINE_YLIM[1] - SINE_YLIM[0]
-    # 1 % of the axis range: the acceptance bound (the line is ~2 px wide on a
+    # 1 % of the axis range, the digitiser's accepted error (the line is ~2 px wide on a
     # ~340 px tall axis, so pixel quantisation alone is ~0.3 %)
     assert np.max(np.abs(y - sine(x))) < 0.01 * y_range
     # the curve is found across the whole axis, not only where it is far from the blue one

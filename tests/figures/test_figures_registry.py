@@ -79,7 +79,7 @@ def test_families_and_kinds(registry):
     # profiles: 4.1-4.5, 4.11-4.15, 4.21-4.25 and 4.37-4.39, a and b parts (18 x 2);
     # acceleration: 4.6-4.10, 4.16-4.20, 4.26-4.35, 4.40; saddle: 4.41-4.47, 4.49-4.55,
     # 4.57-4.63 (a and b) plus 4.48, 4.56, 4.64; validation: 4.66-4.68, 4.69-4.71 (a and b)
-    # and the compendium map fig8_01 (optimum cadence against power, issue 16).
+    # and the compendium map fig8_01 (optimum cadence against power).
     assert counts == {"acceleration": 21, "cadence": 2, "friction": 1, "profiles": 36,
                       "saddle": 45, "subjects": 1, "uncertainty": 4, "validation": 10}
     for fid, spec in registry.items():

@@ -56,7 +56,7 @@ def test_reach_with_vertical_foot_matches_the_closed_form():
     (got_lo, got_hi), = _range(foot_reference="vertical").intervals
     assert got_lo == pytest.approx(lo, abs=TOL_PCT)
     assert got_hi == pytest.approx(hi, abs=TOL_PCT)
-    # issue 11's independent implementation: 23.71-99.46 %
+    # an independent implementation of the reach test: 23.71-99.46 %
     assert (round(got_lo, 2), round(got_hi, 2)) == (23.71, 99.46)
 
 
@@ -76,8 +76,8 @@ def test_reach_with_horizontal_foot_matches_an_ankle_path_written_out():
     (got_lo, got_hi), = _range(foot_reference="horizontal").intervals
     assert got_hi == pytest.approx(hi, abs=TOL_PCT)
     assert got_lo == pytest.approx(100 * np.hypot(l_x, l_c) / L, abs=TOL_PCT)
-    # issue 11 reported 72.05 %; the edge is 72.061 %, 0.011 % higher (a 0.05 % scan
-    # would stop at 72.05): within 0.02 %
+    # an independent 0.05 % scan gives 72.05 %; the edge is 72.061 %, 0.011 % higher (the
+    # scan stops at the last step below it): within 0.02 %
     assert got_hi == pytest.approx(72.05, abs=0.02)
 
 
@@ -97,7 +97,7 @@ def test_knee_flexion_at_bdc_follows_the_law_of_cosines():
     got = fit.knee_flexion_bdc(pct, opts=opts, rider=RIDER, bike=BIKE)
     np.testing.assert_allclose(got, 180.0 - inner, atol=1e-9)
     assert np.all(np.diff(got) < 0)  # a higher saddle straightens the leg
-    # issue 11: about 99 deg at 72 % and about 12 deg at 99 % (within 1 deg)
+    # an independent implementation: about 99 deg at 72 % and 12 deg at 99 % (within 1 deg)
     assert got[0] == pytest.approx(99.0, abs=1.0) and got[-1] == pytest.approx(12.0, abs=1.0)
 
 

@@ -1,5 +1,5 @@
 """Sweep tables: a thesis saddle height the linkage cannot close is computed at the
-nearest reachable height, and the table says so (issue 11, section 3)."""
+nearest reachable height, and the table says so."""
 
 import numpy as np
 import pytest
