@@ -128,8 +128,8 @@ def published_blocks(ctx: Context, figures: pd.DataFrame, model: str = "consiste
         n_flip = int((sens["flips"].astype(str) == "True").sum())
         lead += [
             para(f"Sensitivity, never the headline: {len(sens)} other comparisons (every "
-                 "other load and reading, and where no power is stated the 569.7 W that "
-                 f"earlier versions fixed); {n_flip} of them would give a decided verdict "
+                 "other load and reading, and where no power is stated 569.7 W, Table "
+                 f"4.1's 500 N at 64 rpm); {n_flip} of them would give a decided verdict "
                  "other than the primary one."),
             table(ctx, sensitivity_table(sens, summ), "Other loads, readings and powers: how many "
                   "would flip each verdict", label="tab-published-sensitivity",
