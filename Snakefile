@@ -79,3 +79,12 @@ onerror:
 
 # A deleted data table stops the run here (Snakemake alone would keep stale outputs).
 check_data_inputs()
+# Every data table, against its schema (cyclimb.app.data_tables): a bad cell stops the run
+# here with one line naming file, line, column and value, before any job (whose outputs
+# Snakemake would remove) starts.
+from cyclimb.app.data_tables import check_tables
+
+try:
+    check_tables()
+except ValueError as err:
+    sys.exit(f"error: {err}")

@@ -46,7 +46,8 @@ class Column:
             return f"a text matching {self.pattern}" if self.pattern else "a non-empty text"
         what = "an integer" if self.kind == "integer" else "a number"
         if math.isinf(self.low) and math.isinf(self.high):
-            rng = " (finite)"
+            what = "a finite integer" if self.kind == "integer" else "a finite number"
+            rng = ""
         else:
             rng = f" in {'(' if self.low_open else '['}{self.low:g}, {self.high:g}]"
         return what + rng + (" or empty" if self.empty else "")
@@ -81,10 +82,12 @@ class Column:
 
 @dataclass(frozen=True)
 class TableSchema:
-    """The columns of one data file, in the order a reader needs them."""
+    """The columns of one data file, in the order a reader needs them; ``key`` names a
+    column whose value identifies a row in messages (``line 5 (l_x)``)."""
 
     file: str
     columns: tuple[Column, ...]
+    key: str = ""
 
     def read(self, path: str | Path, *, typed: bool = True) -> pd.DataFrame:
         """The table at ``path``, every cell checked; typed, or as read (text) if not
@@ -94,7 +97,8 @@ class TableSchema:
         ------
         DataTableError
             ``<path>: ...`` for a missing, empty or unreadable file or a missing column;
-            ``<path> line <n>, column <name>: value <raw> is not <allowed>`` for a bad cell.
+            ``<path> line <n> (<key value>), column <name>: value <raw> is not <allowed>``
+            for a bad cell.
         """
         path = Path(path)
         if not path.is_file():
@@ -118,7 +122,8 @@ class TableSchema:
             bad = col.bad(raw[col.name])
             if bad.any():
                 i = int(np.flatnonzero(bad)[0])
-                raise DataTableError(f"{path} line {i + 2}, column {col.name}: value "
+                row = f" ({raw[self.key].iloc[i]})" if self.key in raw.columns else ""
+                raise DataTableError(f"{path} line {i + 2}{row}, column {col.name}: value "
                                      f"{raw[col.name].iloc[i]!r} is not "
                                      f"{col.allowed_text()}")
             if typed:

@@ -1,11 +1,11 @@
 """The hostile-input battery, as tests: a refused run changes and deletes nothing.
 
 Each case plants previous outputs (sweep tables, a figure) in a copy of the project, runs
-``snakemake`` for real (not a dry run) with one bad input, and asserts exit status 1, one
-``error:`` line naming the input, no traceback, and every planted file byte for byte
-unchanged. The CLI, notebook, mirror and data-table cases run in-process in
-tests/app/test_bad_input.py, tests/app/test_notebook_params.py, tests/io/ and
-tests/workflow/test_config.py.
+``snakemake`` for real (not a dry run) with one bad input (a config value, a mirror, a
+config file, a data table), and asserts exit status 1, one ``error:`` line naming the
+input, no traceback, and every planted file byte for byte unchanged. The CLI, notebook,
+mirror and data-table cases also run in-process in tests/app/test_bad_input.py,
+tests/app/test_notebook_params.py, tests/io/ and tests/workflow/test_config.py.
 """
 
 import hashlib
@@ -66,6 +66,40 @@ def test_bad_default_config_file_leaves_every_output(project):
         cfg.write_bytes(original)
     assert proc.returncode == 1 and "Traceback" not in proc.stderr
     assert "error: config file config/config.yaml: holds a list" in proc.stderr
+    assert _digest(project) == before
+
+
+def _spoil_responses(text):
+    lines = text.splitlines(keepends=True)
+    return {"nan": "".join([*lines[:6], lines[6].replace(",2\n", ",nan\n"), *lines[7:]]),
+            "no_column": text.replace(",response\n", ",rating\n", 1),
+            "empty": "",
+            "edited": "".join([*lines[:6], lines[6].replace(",2\n", ",3\n"), *lines[7:]])}
+
+
+@pytest.mark.parametrize("case,words", [
+    ("nan", "error: data/subject_responses.csv line 7, column response: value 'nan' is not "
+            "an integer in (0, inf]"),
+    ("no_column", "error: data/subject_responses.csv: no column(s) response"),
+    ("empty", "error: data/subject_responses.csv: the file is empty"),
+    ("edited", "error: data/subject_responses.csv: sha256 is "),
+])
+def test_bad_data_table_stops_the_run_before_any_job(project, case, words):
+    """The subjects job would fail and Snakemake would remove its previous outputs: the
+    Snakefile checks every data table first (cyclimb.io.data_tables)."""
+    table = project / "data" / "subject_responses.csv"
+    original = table.read_text()
+    before = _digest(project)
+    table.write_text(_spoil_responses(original)[case])
+    try:
+        proc = snakemake("-j1", cwd=project, check=False)
+    finally:
+        table.write_text(original)
+    assert proc.returncode == 1, proc.stderr
+    assert "Traceback" not in proc.stdout + proc.stderr
+    lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("error:")]
+    assert len(lines) == 1 and lines[0].startswith(words), proc.stderr
+    assert "Error in rule" not in proc.stderr  # no job started
     assert _digest(project) == before
 
 
