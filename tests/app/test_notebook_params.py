@@ -108,3 +108,29 @@ def test_papermill_with_a_bad_parameter_ends_with_one_line(tmp_path, argv, words
     assert len(lines) == 1 and lines[0].startswith(f"error: {nb} cell "), proc.stderr
     assert words in lines[0]
     assert "Traceback" not in proc.stderr
+
+
+@pytest.mark.slow
+def test_plain_papermill_shows_the_one_line_as_the_notebook_error(tmp_path):
+    """papermill's own command line prints its traceback (it does not catch
+    PapermillExecutionError); the notebook's error is the one line, with no traceback of
+    the notebook's code (``NotebookParameterError._render_traceback_``)."""
+    nb = tmp_path / "chapter4.ipynb"
+    subprocess.run([sys.executable, "-m", "cyclimb.app.notebook_engine", "source",
+                    str(ROOT / "notebooks" / "chapter4.py"), str(nb)], check=True, cwd=ROOT)
+    out = tmp_path / "out.ipynb"
+    proc = subprocess.run(
+        [str(Path(sys.executable).parent / "papermill"), str(nb), str(out), "-k", "cyclimb",
+         "--cwd", str(ROOT / "notebooks"), "-p", "family", "nonsense"],
+        capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert proc.returncode == 1
+    tail = proc.stderr.rstrip().splitlines()[-2:]
+    assert tail[0].startswith("Exception encountered at") and tail[1] == (
+        "error: parameter family='nonsense': choose one of profiles, acceleration, cadence, "
+        "saddle, friction"), proc.stderr
+    import nbformat
+
+    errors = [o for c in nbformat.read(out, as_version=4).cells if c.cell_type == "code"
+              for o in c.get("outputs", []) if o.get("output_type") == "error"]
+    assert len(errors) == 1 and errors[0]["ename"] == "NotebookParameterError"
+    assert errors[0]["traceback"] == [tail[1]]
