@@ -12,6 +12,7 @@ typed table it returns has numbers as floats (NaN for an allowed empty cell) and
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -19,6 +20,16 @@ import numpy as np
 import pandas as pd
 
 from cyclimb.io.files import DataTableError
+
+
+def _number(text: str) -> float:
+    """``text`` as a float (as :func:`pandas.to_numeric` reads it), NaN if it is not one."""
+    if "_" in text:
+        return math.nan  # float() reads 1_000, a CSV number never has one
+    try:
+        return float(text)
+    except ValueError:
+        return math.nan
 
 
 @dataclass(frozen=True)
@@ -53,18 +64,20 @@ class Column:
         return what + rng + (" or empty" if self.empty else "")
 
     def bad(self, raw: pd.Series) -> np.ndarray:
-        """Boolean mask of the cells this column refuses."""
-        text = raw.astype(str).str.strip()
-        blank = (text == "").to_numpy()
+        """Boolean mask of the cells this column refuses (plain Python per cell: the
+        tables are small, and pandas' per-column overhead would dominate)."""
+        text = [str(v).strip() for v in raw.tolist()]
+        blank = np.array([t == "" for t in text], dtype=bool)
         if self.kind == "text":
             if self.allowed:
-                bad = ~text.isin(self.allowed).to_numpy()
+                bad = np.array([t not in self.allowed for t in text], dtype=bool)
             elif self.pattern:
-                bad = ~text.str.fullmatch(self.pattern).to_numpy(dtype=bool)
+                rx = re.compile(self.pattern)
+                bad = np.array([rx.fullmatch(t) is None for t in text], dtype=bool)
             else:
                 bad = blank
         else:
-            x = pd.to_numeric(text, errors="coerce").to_numpy(dtype=float)
+            x = np.array([_number(t) for t in text], dtype=float)
             with np.errstate(invalid="ignore"):
                 below = x <= self.low if self.low_open else x < self.low
                 bad = ~np.isfinite(x) | below | (x > self.high)
