@@ -55,6 +55,29 @@ def test_refused_run_leaves_every_output(project, args, env, words):
     assert _digest(project) == before
 
 
+def test_mirror_file_with_another_sha256_stops_the_run(project, tmp_path):
+    source = snakemake_env().get("CYCLIMB_EXTERNAL_MIRROR")
+    if not source:
+        pytest.skip("no measured-data mirror on this machine to copy and spoil")
+    mirror = tmp_path / "mirror"
+    shutil.copytree(source, mirror)
+    for p in [mirror, *mirror.rglob("*")]:  # the shared mirror is read-only
+        p.chmod(0o755 if p.is_dir() else 0o644)
+    spoiled = mirror / "kautz1991" / "Kautz1991a.csv"
+    data = bytearray(spoiled.read_bytes())
+    data[10] ^= 1  # one bit of one byte
+    spoiled.write_bytes(bytes(data))
+    before = _digest(project)
+    proc = snakemake("-j1", cwd=project, check=False,
+                     env=snakemake_env(CYCLIMB_EXTERNAL_MIRROR=str(mirror)))
+    assert proc.returncode == 1, proc.stderr
+    assert "Traceback" not in proc.stdout + proc.stderr
+    lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("error:")]
+    assert len(lines) == 1 and "Kautz1991a.csv: sha256" in lines[0], proc.stderr
+    assert "Error in rule" not in proc.stderr  # no job started
+    assert _digest(project) == before
+
+
 def test_bad_default_config_file_leaves_every_output(project):
     cfg = project / "config" / "config.yaml"
     original = cfg.read_bytes()
