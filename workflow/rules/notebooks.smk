@@ -10,7 +10,8 @@ wildcard_constraints:
 rule notebook_source:
     input:
         py="notebooks/{name}.py",
-        code=["cyclimb/app/notebook_engine.py", "cyclimb/app/notebook_params.py"],
+        # the converter's code (cyclimb.app.notebook_engine and what it imports)
+        code=step_inputs(modules=["cyclimb.app.notebook_engine"])["code"],
     output:
         "results/notebooks/src/{name}.ipynb",
     log:
