@@ -27,8 +27,9 @@ published:
   n_angles_work: 360
   kautz_cadence_rpm: 64
   ericson_condition: {power_W: 60, cadence_rpm: 60}
-# The pipeline test runs everything twice: smaller uncertainty runs and a shorter animation
-# (one frame per 45 deg of crank) keep every stage in it at a fraction of the cost.
+# The pipeline tests run everything (CI twice): smaller uncertainty runs, a shorter
+# animation (one frame per 45 deg of crank) and fewer subject-bootstrap resamples keep
+# every stage in it at a fraction of the cost.
 explore:
   frames: 8
 uncertainty:
@@ -37,3 +38,5 @@ uncertainty:
     n_chunks: 2
   sensitivity:
     base_samples: 256
+subjects:
+  bootstrap_resamples: 20

@@ -39,6 +39,7 @@ out_dir: str = "../scratch/stats"  # CSV tables are written here
 fig_dir: str = "../scratch/figures/subjects"  # fig3_01.png (and .pdf)
 formats: str = "png"  # figure files to write: png, or png,pdf for vector copies too
 model_averages_csv: str = ""  # model mean abs moment per saddle height; empty skips agreement
+bootstrap_resamples: int = 999  # subject-bootstrap resamples of the Firth odds ratios' intervals
 
 # %%
 from cyclimb.app.notebook_params import check_parameters
@@ -100,7 +101,7 @@ friedman[["joint", "chi2", "pvalue", "pvalue_asymptotic", "kendalls_w", "mean_ra
 # intervals take its place.
 
 # %%
-fit = stats_ordinal.fit_proportional_odds(responses)
+fit = stats_ordinal.fit_proportional_odds(responses, n_boot=int(bootstrap_resamples))
 fit.to_frame().to_csv(out / "ordinal_fit.csv", index=False)
 po = stats_ordinal.check_proportional_odds(responses, fit)
 po.to_frame().to_csv(out / "po_check.csv", index=False)

@@ -84,6 +84,18 @@ def _numbers(low, high, *, unit=""):
     return check
 
 
+def _integer(low, high):
+    def check(name, value, _):
+        try:
+            ok = (not isinstance(value, bool) and float(value) == int(value)
+                  and low <= int(value) <= high)
+        except (TypeError, ValueError, OverflowError):
+            ok = False
+        if not ok:
+            _fail(name, value, f"a whole number in [{low}, {high}]")
+    return check
+
+
 def _exists(kind):
     def check(name, value, _):
         path = Path(str(value))
@@ -139,6 +151,7 @@ CHECKS: dict[str, Callable] = {
     "height_m": _number(1.2, 2.2, unit=" m"),
     "mass_kg": _number(20.0, 250.0, unit=" kg"),
     "crank_angle_deg": _number(-360.0, 720.0, unit=" deg"),
+    "bootstrap_resamples": _integer(20, 100_000),
     "sweeps_dir": _exists("folder"),
     "uq_dir": _exists("folder"),
     "tables_dir": _exists("folder"),

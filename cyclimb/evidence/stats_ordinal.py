@@ -187,7 +187,8 @@ class OrdinalFit(TidyResult):
     Maximum likelihood (``coef``, ``se_model``, ``odds_ratio``) with its diagnostics
     (``converged`` from statsmodels' ``mle_retvals``, ``hessian_condition``, ``separated``
     from :func:`separation_direction`, ``flags``), and the Firth-penalised odds ratios
-    with subject-bootstrap percentile intervals that replace a p-value. ``pvalue`` is
+    with subject-bootstrap percentile intervals that replace a p-value (``n_bootstrap``
+    resamples drawn, ``n_bootstrap_used`` of them estimable per term). ``pvalue`` is
     NaN by rule (``pvalue_note`` says why; data/subject_responses.README.md).
     """
 
@@ -207,6 +208,7 @@ class OrdinalFit(TidyResult):
     llf: float
     n_obs: int
     n_clusters: int
+    n_bootstrap: int
     flags: str
     pvalue_note: str
     method: str
@@ -320,6 +322,7 @@ def fit_proportional_odds(responses: pd.DataFrame, *, n_boot: int = 999,
         odds_ratio_firth_high=high, n_bootstrap_used=used, pvalue=np.full(k, np.nan),
         converged=converged, hessian_condition=cond, separated=sep is not None,
         llf=float(res.llf), n_obs=int(res.nobs), n_clusters=int(groups.max() + 1),
+        n_bootstrap=int(n_boot),
         flags=_flags(coef, se, converged, caught, extra), pvalue_note=PVALUE_NOTE,
         method="cumulative-logit proportional odds: maximum likelihood (statsmodels "
                "OrderedModel, BFGS) with diagnostics; odds ratios Firth-penalised, 95 % "

@@ -84,9 +84,11 @@ def statistics_page(ctx: Context, subject_blocks: list[dict]) -> dict:
     blocks.append(heading("Ordinal model", "sec-ordinal"))
     po = ctx.csv("results/stats/po_check.csv")
     fit = ctx.csv("results/stats/ordinal_fit.csv")
-    diag = ""
+    diag, resamples = "", ""
     if fit is not None:
         r0 = fit.iloc[0]
+        if "n_bootstrap" in fit:
+            resamples = f"{int(r0['n_bootstrap'])} "
         conv = str(r0["converged"]) == "True"
         sep = str(r0["separated"]) == "True"
         diag = (f"The maximum-likelihood fit {'converged' if conv else 'did not converge'}, "
@@ -103,7 +105,8 @@ def statistics_page(ctx: Context, subject_blocks: list[dict]) -> dict:
         "are far too small with ten, or on errors that treat a subject's nine ratings as "
         "independent. What replaces it: odds ratios from the "
         "Firth-penalised model, which stay finite even when a height separates the ratings, "
-        "with 95 % percentile intervals from resampling the ten subjects. Ten clusters make "
+        f"with 95 % percentile intervals from {resamples}resamples of the ten subjects (drawn "
+        "with replacement). Ten clusters make "
         "those intervals rough, and odds ratios in the thousands mean 'nearly always', not a "
         "measured size. The p-values on this page are the exact Friedman, Wilcoxon and "
         "permutation tests. "

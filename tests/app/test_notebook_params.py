@@ -42,6 +42,9 @@ def test_good_parameters_pass(sweeps):
     ("formats", "png,jpg", "('jpg' is not one)"),
     ("compare_models", "printed,guessed", "('guessed' is not one)"),
     ("sweeps_dir", "no/such/folder", "no such folder"),
+    ("bootstrap_resamples", 5, "a whole number in [20, 100000]"),
+    ("bootstrap_resamples", 99.5, "a whole number in [20, 100000]"),
+    ("bootstrap_resamples", "many", "a whole number in [20, 100000]"),
 ])
 def test_bad_parameter_is_one_line_naming_it(sweeps, name, value, words):
     with pytest.raises(NotebookParameterError) as info:

@@ -238,6 +238,10 @@ def test_group_permutation(responses):
 def test_ordinal_fit(fit):
     f = fit.to_frame().set_index("term")
     assert fit.converged and fit.n_obs == 90 and fit.n_clusters == 10
+    # the resamples drawn are recorded (the report states them); each term is estimable
+    # in at most that many
+    assert (f["n_bootstrap"] == 40).all() and "from 40 subject-bootstrap" in fit.method
+    assert (fit.n_bootstrap_used <= 40).all() and (fit.n_bootstrap_used > 20).all()
     assert np.isfinite(fit.hessian_condition) and fit.hessian_condition > 1
     assert np.all(np.diff(fit.thresholds) > 0)  # cut-points must be ordered
     # direction of the saddle effects: 40 % worst, then 95 %, 75 % best (Friedman ranks)

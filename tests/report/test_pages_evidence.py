@@ -46,7 +46,7 @@ def test_statistics_page_states_exact_p_and_what_replaced_the_model_p(tmp_path):
         "term": ["saddle_95"], "odds_ratio": [161.4], "odds_ratio_firth": [109.7],
         "odds_ratio_firth_low": [68.0], "odds_ratio_firth_high": [2009.0], "pvalue": [None],
         "converged": [True], "hessian_condition": [433.6], "separated": [False],
-        "flags": [""]}))
+        "n_bootstrap": [999], "flags": [""]}))
     (tmp_path / "results/stats/limitations.txt").write_text("Ten subjects rated.\n")
     ctx = Context(tmp_path, config={"sweep": {"saddle_pct": [72, 100]}})
     text = _text(statistics_page(ctx, []))
@@ -56,6 +56,7 @@ def test_statistics_page_states_exact_p_and_what_replaced_the_model_p(tmp_path):
     assert "175 times the exact p" in text  # 7e-5 / 4e-7, computed from the table
     assert "no p-value" in text and "Firth" in text and "converged" in text
     assert "found none" in text  # the separation check's result is stated
+    assert "from 999 resamples of the ten subjects" in text  # the number used
 
 
 def test_headline_evidence_gives_interval_and_the_section_4_4_contradiction(tmp_path):

@@ -58,12 +58,13 @@ rule subjects:
         out_dir=lambda wc, output: folder(output.tables[0]),
         fig_dir=lambda wc, output: folder(output.figs[0]),
         formats=FORMATS_ARG,
+        bootstrap=config["subjects"]["bootstrap_resamples"],
     shell:
         papermill(
             "-p responses_csv {input.responses:q} "
             "-p responses_sha256 {input.responses_sha256:q} "
             "-p summary_rows_csv {input.summary_rows:q} -p out_dir {params.out_dir:q} "
             "-p fig_dir {params.fig_dir:q} -p model_averages_csv {input.averages:q} "
-            "-p formats {params.formats} "
+            "-p formats {params.formats} -p bootstrap_resamples {params.bootstrap} "
             "> {log} 2>&1"
         )

@@ -126,8 +126,13 @@ properties:
   subjects:
     type: object
     additionalProperties: false
-    required: [model_averages]
+    required: [model_averages, bootstrap_resamples]
     properties:
+      bootstrap_resamples:
+        description: subject-bootstrap resamples of the Firth odds ratios (cyclimb.evidence.stats_ordinal.bootstrap_firth)
+        type: integer
+        minimum: 20
+        maximum: 100000
       model_averages:
         type: object
         additionalProperties: false
