@@ -11,9 +11,12 @@ MAKEFLAGS += --no-builtin-rules
 PYTHON ?= python3
 JOBS ?= 2
 SNAKEMAKE_ARGS ?=
-# make test skips the tests marked slow (property-based, SLURM, the full report check);
-# the end-to-end pipeline and byte-identity test (marked pipeline) always runs.
-# CI runs everything: make test PYTEST_ARGS= (see .ci/run).
+# make test skips the tests marked slow (the second clean pipeline run and its byte-for-byte
+# comparison, property-based sweeps, SLURM, JupyterLab, the full report check); one clean
+# run of the reduced pipeline (marked pipeline, config/ci.yaml) always runs. CI runs
+# everything: make test PYTEST_ARGS= (see .ci/run). The markers by cost are listed in
+# pyproject.toml; make test PYTEST_ARGS='-m "not slow and not pipeline and not subprocess"'
+# runs only the in-process tests.
 PYTEST_ARGS ?= -m "not slow"
 LAB_ARGS ?=
 

@@ -1,4 +1,5 @@
-"""Shared fixtures: the Table 4.1 rider and bicycle, and a linkage builder."""
+"""Shared fixtures: the Table 4.1 rider and bicycle, and a linkage builder; the cost
+markers of the tests that run snakemake in a project copy."""
 
 import numpy as np
 import pytest
@@ -46,3 +47,16 @@ def pytest_terminal_summary(terminalreporter):
         terminalreporter.section("recorded summaries")
         for nodeid, value in lines:
             terminalreporter.write_line(f"{nodeid}: {value}")
+
+
+#: Fixtures that hand a test a copy of the project to run snakemake in
+#: (tests/workflow/conftest.py, test_battery.py, test_data_inputs.py, test_pipeline.py).
+SNAKEMAKE_FIXTURES = frozenset({"workdir", "project", "built"})
+
+
+def pytest_collection_modifyitems(items):
+    """Mark ``subprocess`` every test that takes a snakemake project fixture: each starts
+    snakemake (a dry run at least, seconds of planning) in a child process."""
+    for item in items:
+        if SNAKEMAKE_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.subprocess)

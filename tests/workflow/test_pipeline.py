@@ -1,9 +1,10 @@
 """The Snakemake pipeline: dry runs, config validation, the SLURM profile, and a reduced
-end-to-end run that is byte-reproducible (tables, figures, executed notebooks, the report's
-HTML and PDF) and reruns only what a config change touches."""
+end-to-end run (one per session, shared) that builds every stage and reruns only what a
+config change touches; the slow tier (CI) runs it a second time in another folder and
+checks that the tables, figures, executed notebooks and the report's HTML and PDF are
+byte-identical."""
 
 import filecmp
-import shutil
 from pathlib import Path
 
 import pytest
@@ -54,34 +55,51 @@ def _outputs(root: Path):
                    for p in (root / d).rglob("*") if p.is_file() and p.suffix in suffixes})
 
 
+@pytest.fixture(scope="session")
+def built(tmp_path_factory):
+    """One clean run of the reduced pipeline (every rule, notebook and the report on
+    config/ci.yaml) in a copy of the tracked files, shared by the tests below."""
+    root = tracked_copy(tmp_path_factory.mktemp("pipeline_a") / "main")
+    snakemake(*TARGETS, "-j2", "--configfile", "config/ci.yaml", cwd=root)
+    return root
+
+
 @pytest.mark.pipeline
-def test_reduced_pipeline_is_byte_reproducible_and_incremental(tmp_path):
-    src = tracked_copy(tmp_path / "src" / "main")
-    runs = []
-    for name in ("a", "b"):  # two clean runs of the same sources in different folders
-        root = tmp_path / name / "main"
-        shutil.copytree(src, root, symlinks=True)
-        snakemake(*TARGETS, "-j2", "--configfile", "config/ci.yaml", cwd=root)
-        runs.append(root)
-    a, b = runs
-    files = _outputs(a)
-    assert files == _outputs(b)
+def test_reduced_pipeline_builds_every_stage(built):
+    files = _outputs(built)
     for suffix in (".png", ".pdf", ".ipynb", ".html"):
         assert any(f.suffix == suffix for f in files), suffix
     assert Path("report/_build/report.pdf") in files
-    different = [str(f) for f in files if not filecmp.cmp(a / f, b / f, shallow=False)]
-    assert not different, f"outputs differ between two clean runs: {different}"
-    # No-op rerun: nothing to do.
+    assert (built / "report/_build/html/index.html").exists()
+
+
+@pytest.mark.pipeline
+def test_rerun_after_a_clean_run_has_nothing_to_do(built):
     assert "Nothing to be done" in snakemake(*TARGETS, "-n", "--configfile", "config/ci.yaml",
-                                             cwd=a).stdout
-    # Changing the figures' saddle height reruns the figure notebooks, not the sweeps.
-    cfg = (a / "config/ci.yaml").read_text().replace("saddle_pct: 100", "saddle_pct: 75", 1)
-    (a / "config/ci2.yaml").write_text(cfg)
-    proc = snakemake(*TARGETS, "-n", "--configfile", "config/ci2.yaml", cwd=a)
+                                             cwd=built).stdout
+
+
+@pytest.mark.pipeline
+def test_config_change_reruns_what_it_touches_and_the_report(built):
+    # Changing the figures' saddle height reruns the figure notebooks, not the sweeps...
+    cfg = (built / "config/ci.yaml").read_text().replace("saddle_pct: 100", "saddle_pct: 75", 1)
+    (built / "config/ci2.yaml").write_text(cfg)
+    proc = snakemake(*TARGETS, "-n", "--configfile", "config/ci2.yaml", cwd=built)
     jobs = job_counts(proc.stdout)
     assert "sweep" not in jobs and "model_averages" not in jobs and "subjects" not in jobs
     assert jobs.get("profiles_figures") == 2
     # ...and the report, which shows the figures, is rebuilt after them.
     assert jobs.get("report") == 1
-    assert (a / "report/_build/html/index.html").exists()
-    assert (a / "report/_build/report.pdf").exists()
+
+
+@pytest.mark.pipeline
+@pytest.mark.slow
+def test_second_clean_run_in_another_folder_is_byte_identical(built, tmp_path):
+    """CI (make test PYTEST_ARGS=) runs the pipeline a second time, from the same sources in
+    a different folder, and every reproduced output must match byte for byte."""
+    other = tracked_copy(tmp_path / "b" / "main")
+    snakemake(*TARGETS, "-j2", "--configfile", "config/ci.yaml", cwd=other)
+    files = _outputs(built)
+    assert files == _outputs(other)
+    different = [str(f) for f in files if not filecmp.cmp(built / f, other / f, shallow=False)]
+    assert not different, f"outputs differ between two clean runs: {different}"
