@@ -155,6 +155,7 @@ def _script():
     return path
 
 
+@pytest.mark.subprocess
 @pytest.mark.parametrize("argv", [
     ["reach"], ["reach", "--model", "printed"], ["reach", "--hip-offset", "0"],
     ["reach", "--angles", "4"],
@@ -167,6 +168,7 @@ def test_installed_script_prints_no_warning(argv):
     assert proc.returncode == 0 and proc.stderr == "", proc.stderr
 
 
+@pytest.mark.subprocess
 def test_installed_script_bad_input_is_one_line():
     proc = subprocess.run([str(_script()), "moments", "--angles", "2000000"],
                           capture_output=True, text=True)
@@ -225,6 +227,7 @@ def test_fit_plot_refuses_what_is_not_a_file(tmp_path, target, words):
     assert Path("/dev/null").is_char_device()
 
 
+@pytest.mark.subprocess
 def test_installed_script_on_a_full_stdout():
     script = Path(sys.executable).parent / "cyclimb"
     with open("/dev/full", "w") as full:
@@ -235,6 +238,7 @@ def test_installed_script_on_a_full_stdout():
                            "left on device\n")
 
 
+@pytest.mark.subprocess
 def test_installed_script_with_stdout_closed():
     script = Path(sys.executable).parent / "cyclimb"
     proc = subprocess.run(["sh", "-c", f"'{script}' reach >&-"], stderr=subprocess.PIPE,

@@ -92,6 +92,7 @@ def test_each_notebook_checks_its_parameters_first(path):
 
 
 @pytest.mark.slow
+@pytest.mark.subprocess
 @pytest.mark.parametrize("argv,words", [
     (["-p", "family", "nonsense"], "parameter family='nonsense': choose one of profiles"),
     (["-p", "model", "nonsense"], "parameter model='nonsense': choose one of printed"),

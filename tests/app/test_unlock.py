@@ -9,7 +9,8 @@ import pytest
 
 from cyclimb.app.unlock import Proc, classify
 
-pytestmark = pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs Linux /proc")
+pytestmark = [pytest.mark.subprocess,
+              pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs Linux /proc")]
 
 
 def test_classify_tells_snakemake_orphans_and_others_apart():

@@ -18,8 +18,9 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 LINT = Path(sys.executable).with_name("lint-imports")
 
-pytestmark = pytest.mark.skipif(not LINT.exists(), reason="import-linter is not installed "
-                                "(environment/requirements.txt pins it)")
+pytestmark = [pytest.mark.subprocess,  # import-linter in a child process, on copies
+              pytest.mark.skipif(not LINT.exists(), reason="import-linter is not installed "
+                                 "(environment/requirements.txt pins it)")]
 
 
 def lint(root: Path) -> subprocess.CompletedProcess:
