@@ -32,6 +32,10 @@ import_jsonschema()  # first, before nbformat imports it (papermill, jupytext)
 from jupyter_client.manager import AsyncKernelManager  # noqa: E402
 from papermill.engines import NBClientEngine  # noqa: E402
 
+from cyclimb.app.notebook_params import papermill_shows_one_line  # noqa: E402
+
+papermill_shows_one_line()  # plain `papermill -p family nonsense`: one line, no traceback
+
 
 class IPCKernelManager(AsyncKernelManager):
     """Kernel manager defaulting to the ``ipc`` transport.

@@ -205,3 +205,35 @@ def check_parameters(notebook: str, namespace: Mapping) -> None:
     for name in order:
         check = special.get(name) or (LATE[name]() if name in LATE else CHECKS[name])
         check(name, namespace[name], namespace)
+
+
+def papermill_shows_one_line(argv: list[str] | None = None) -> bool:
+    """In papermill's own command line, show a bad parameter as one line, not a traceback.
+
+    ``papermill`` does not catch the ``PapermillExecutionError`` of a failed notebook, so
+    Python prints papermill's traceback. papermill imports the ``cyclimb`` engine
+    (:mod:`cyclimb.app.notebook_engine`, entry point ``papermill.engine``) when it starts,
+    and that module calls this: when the program is ``papermill`` (``argv[0]``), the
+    uncaught error of a :class:`NotebookParameterError` prints
+    ``error: <notebook> cell <n>: parameter ...`` on stderr instead (exit status 1, as for
+    any uncaught error); every other error keeps Python's report. Returns whether the hook
+    was installed.
+    """
+    import sys
+
+    argv = sys.argv if argv is None else argv
+    program = Path(argv[0]) if argv else Path()
+    if "papermill" not in (program.name, program.parent.name):
+        return False
+    previous = sys.excepthook
+    notebook = next((a for a in argv[1:] if not a.startswith("-")), "notebook")
+
+    def hook(kind, err, tb):
+        if getattr(err, "ename", None) == NotebookParameterError.__name__:
+            cause = " ".join(str(err.evalue).split())
+            print(f"error: {notebook} cell {err.exec_count}: {cause}", file=sys.stderr)
+            return
+        previous(kind, err, tb)
+
+    sys.excepthook = hook
+    return True

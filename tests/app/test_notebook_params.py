@@ -115,10 +115,11 @@ def test_papermill_with_a_bad_parameter_ends_with_one_line(tmp_path, argv, words
 
 
 @pytest.mark.slow
-def test_plain_papermill_shows_the_one_line_as_the_notebook_error(tmp_path):
-    """papermill's own command line prints its traceback (it does not catch
-    PapermillExecutionError); the notebook's error is the one line, with no traceback of
-    the notebook's code (``NotebookParameterError._render_traceback_``)."""
+def test_plain_papermill_with_a_bad_parameter_prints_one_line(tmp_path):
+    """papermill's command line does not catch PapermillExecutionError; the engine module
+    it loads at start-up shows a bad parameter as one line (papermill_shows_one_line), and
+    the executed notebook's error is that line, with no traceback of the notebook's code
+    (``NotebookParameterError._render_traceback_``)."""
     nb = tmp_path / "chapter4.ipynb"
     subprocess.run([sys.executable, "-m", "cyclimb.app.notebook_engine", "source",
                     str(ROOT / "notebooks" / "chapter4.py"), str(nb)], check=True, cwd=ROOT)
@@ -128,13 +129,50 @@ def test_plain_papermill_shows_the_one_line_as_the_notebook_error(tmp_path):
          "--cwd", str(ROOT / "notebooks"), "-p", "family", "nonsense"],
         capture_output=True, text=True, timeout=300, cwd=ROOT)
     assert proc.returncode == 1
-    tail = proc.stderr.rstrip().splitlines()[-2:]
-    assert tail[0].startswith("Exception encountered at") and tail[1] == (
-        "error: parameter family='nonsense': choose one of profiles, acceleration, cadence, "
-        "saddle, friction"), proc.stderr
+    assert "Traceback" not in proc.stderr
+    message = ("parameter family='nonsense': choose one of profiles, acceleration, cadence, "
+               "saddle, friction")
+    assert proc.stderr.rstrip().splitlines()[-1] == f"error: {nb} cell 3: {message}"
     import nbformat
 
     errors = [o for c in nbformat.read(out, as_version=4).cells if c.cell_type == "code"
               for o in c.get("outputs", []) if o.get("output_type") == "error"]
     assert len(errors) == 1 and errors[0]["ename"] == "NotebookParameterError"
-    assert errors[0]["traceback"] == [tail[1]]
+    assert errors[0]["traceback"] == [f"error: {message}"]
+
+
+class _ExecutionError(Exception):
+    """What papermill raises for a failed cell (ename, evalue, exec_count)."""
+
+    def __init__(self, ename, evalue):
+        super().__init__(evalue)
+        self.ename, self.evalue, self.exec_count = ename, evalue, 3
+
+
+@pytest.mark.parametrize("argv,installed", [
+    (["/venv/bin/papermill", "in.ipynb", "out.ipynb", "-p", "family", "x"], True),
+    (["/venv/lib/python3.11/site-packages/papermill/__main__.py", "in.ipynb"], True),
+    (["/venv/lib/python3.11/site-packages/cyclimb/app/notebook_engine.py", "run"], False),
+    (["/venv/bin/jupyter-lab"], False),
+])
+def test_papermill_hook_only_in_papermill(monkeypatch, argv, installed):
+    from cyclimb.app.notebook_params import papermill_shows_one_line
+
+    monkeypatch.setattr(sys, "excepthook", sys.__excepthook__)
+    assert papermill_shows_one_line(argv) is installed
+    assert (sys.excepthook is not sys.__excepthook__) is installed
+
+
+def test_papermill_hook_prints_one_line_for_a_parameter_only(monkeypatch, capsys):
+    from cyclimb.app.notebook_params import papermill_shows_one_line
+
+    seen = []
+    monkeypatch.setattr(sys, "excepthook", lambda *exc: seen.append(exc[1]))
+    papermill_shows_one_line(["/venv/bin/papermill", "in.ipynb", "out.ipynb"])
+    sys.excepthook(_ExecutionError, _ExecutionError("NotebookParameterError",
+                                                    "parameter model='x': choose one of a"), None)
+    err = capsys.readouterr().err
+    assert err == "error: in.ipynb cell 3: parameter model='x': choose one of a\n"
+    other = _ExecutionError("KeyError", "'x'")
+    sys.excepthook(_ExecutionError, other, None)
+    assert seen == [other]  # every other error keeps Python's report
