@@ -14,7 +14,8 @@ Modules
 - :mod:`~cyclimb.studies.measured_data`: the one catalogue of the measured pedal-load data
   sets, fetched.
 - :mod:`~cyclimb.studies.scaled_loads`: pedal loads scaled to a mean crank power.
-- :mod:`~cyclimb.studies.joint_power`: joint powers, work and the extensor/flexor split.
+- :mod:`~cyclimb.studies.joint_power`: work per revolution of the joint powers
+  (:mod:`cyclimb.model.power`) and their extensor/flexor split.
 - :mod:`~cyclimb.studies.poses`: joint positions over one revolution, for drawings.
 - :mod:`~cyclimb.studies.model_tables`: tables of the model itself: reachable saddle
   heights per reading, every option's default, the Table 4.1 rider's segments, the
