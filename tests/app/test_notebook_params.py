@@ -115,6 +115,7 @@ def test_papermill_with_a_bad_parameter_ends_with_one_line(tmp_path, argv, words
 
 
 @pytest.mark.slow
+@pytest.mark.subprocess
 def test_plain_papermill_with_a_bad_parameter_prints_one_line(tmp_path):
     """papermill's command line does not catch PapermillExecutionError; the engine module
     it loads at start-up shows a bad parameter as one line (papermill_shows_one_line), and
