@@ -156,26 +156,43 @@ def _totals_and_averages(res):
             np.stack([res.mean_abs(j) for j in JOINTS]))
 
 
-@pytest.mark.parametrize("model,opts", CASES[::7] + CASES[-3:],
-                         ids=lambda c: str(c) if isinstance(c, str) else "opts")
-def test_reduced_kernel_and_threads_give_solve_s_totals_and_averages_bit_for_bit(model, opts):
+REDUCED_CASES = CASES[::7] + CASES[-3:]
+
+
+def _check_reduced(model, opts, parallels):
     for n in (4, 7, 72, 129):  # 129 > 128: the average falls back to numpy's own sum
         kw = dict(CONDITIONS, model=model, options=opts, on_unreachable="mask", n_angles=n)
         ref = solve(**kw, parallel=False)
         tot, avg = _totals_and_averages(ref)
         assert np.isfinite(avg).any()
-        for parallel in (False, True):
+        for parallel in parallels:
             t = solve_reduced(**kw, reduce="total", parallel=parallel)
             m = solve_reduced(**kw, reduce="mean_abs", parallel=parallel)
             assert t.values.shape == tot.shape and m.values.shape == avg.shape
             np.testing.assert_array_equal(t.values, tot)
             np.testing.assert_array_equal(m.values, avg)
             np.testing.assert_array_equal(t.reachable, ref.reachable)
-            full = solve(**kw, parallel=parallel)
-            for j in JOINTS:
-                for f in fields(JointMoment):
-                    np.testing.assert_array_equal(getattr(getattr(full, j), f.name),
-                                                  getattr(getattr(ref, j), f.name))
+            if parallel:
+                full = solve(**kw, parallel=True)
+                for j in JOINTS:
+                    for f in fields(JointMoment):
+                        np.testing.assert_array_equal(getattr(getattr(full, j), f.name),
+                                                      getattr(getattr(ref, j), f.name))
+
+
+@pytest.mark.parametrize("model,opts", REDUCED_CASES,
+                         ids=lambda c: str(c) if isinstance(c, str) else "opts")
+def test_reduced_kernel_gives_solve_s_totals_and_averages_bit_for_bit(model, opts):
+    _check_reduced(model, opts, (False,))
+
+
+# Slow only in a fresh clone: compiling the threaded kernel takes 10-25 s once (numba's
+# cache then holds it); the serial reduced path above stays in make test.
+@pytest.mark.slow
+@pytest.mark.parametrize("model,opts", REDUCED_CASES,
+                         ids=lambda c: str(c) if isinstance(c, str) else "opts")
+def test_threaded_kernel_gives_the_serial_kernel_s_values_bit_for_bit(model, opts):
+    _check_reduced(model, opts, (True,))
 
 
 @pytest.mark.parametrize("model", ["consistent", "printed"])
@@ -200,7 +217,7 @@ def test_reduced_kernel_over_array_riders_keeps_the_condition_shape():
     rider = Rider(H=np.array([1.6, 1.78, 1.95])[:, None], M_R=np.array([60.0, 75.0, 95.0])[:, None])
     kw = dict(rpm=[10.0, 90.0], saddle_pct=74.0, rider=rider)
     res = solve(**kw)
-    m = solve_reduced(**kw, reduce="mean_abs", parallel=True)
+    m = solve_reduced(**kw, reduce="mean_abs")
     assert m.values.shape == (3, 3, 2)
     np.testing.assert_array_equal(m.values, _totals_and_averages(res)[1])
 
