@@ -25,10 +25,15 @@
 # them at 72, 75 and 80 %, and under every other reading of the options, one option at a
 # time.
 #
-# **What to change.** `models`, or `figure_saddle_pct` (the first value is the verdict of
-# record). Run from JupyterLab, everything it writes goes to `scratch/` at the top of the
-# project (git ignores it, the pipeline never reads it); only the pipeline (`snakemake`),
-# which passes its own output paths, writes `results/claims/`.
+# **Where the verdicts come from.** The pipeline's rule `claim_tables` judges every claim
+# (`cyclimb.evidence.claims`) and writes `results/claims/`: `claims_results.csv` (one row
+# per claim, model and reading), `summary.csv`, `reading_sensitivity.csv` and
+# `diagnostic.csv`. This notebook reads those tables and explains them; it writes nothing.
+#
+# **What to change.** The models and the readings of the saddle height are settings of the
+# pipeline (`config/config.yaml`: `models`, `figures: saddle_pct` for the verdict of
+# record and `claims: other_saddle_pct`); change them there and rerun `snakemake`.
+# `claims_dir` points at another run's tables.
 #
 # **Words used below.** A *reading* is one way of taking something the thesis leaves open
 # (how saddle height is measured, which way the foot angle is counted). *Saddle height* is a
@@ -39,15 +44,7 @@
 # produce about ankle, knee or hip.
 
 # %% tags=["parameters"]
-sweeps_dir: str = "../results/sweeps"  # <model>/{profiles,averages,saddle_scan}.csv and
-# <model>/readings/; friction, reach and segments tables
-out_dir: str = "../scratch/claims"  # claims_results.csv, summary.csv, reading_sensitivity.csv,
-# diagnostic.csv
-models: str = "printed,consistent"  # comma-separated
-claims_csv: str = "../data/claims.csv"  # the ledger
-responses_csv: str = "../data/subject_responses.csv"  # Tables 3.1-3.6 (section 4.10 claims)
-responses_sha256: str = "../data/subject_responses.sha256"  # checked before any use
-figure_saddle_pct: str = "100,72,75,80"  # readings of the unstated saddle height [%], default first
+claims_dir: str = "../results/claims"  # the tables of rule claim_tables
 
 # %%
 from cyclimb.app.notebook_params import check_parameters
@@ -56,44 +53,30 @@ check_parameters("claims", globals())  # a bad value stops here, named in one li
 
 from pathlib import Path
 
-from cyclimb import io
+import pandas as pd
+
 from cyclimb.evidence import claims
-from cyclimb.evidence.subject_data import load_responses
 
-out = Path(out_dir)
-tables = claims.load_tables(sweeps_dir, models.split(","),
-                            responses=load_responses(responses_csv, sha256_path=responses_sha256))
-
-# %% [markdown]
-# ## Evaluate every claim x model x reading
-
-# %%
-ledger = claims.load_claims(claims_csv)
-readings = {"saddle_pct": tuple(float(p) for p in figure_saddle_pct.split(","))}
-results = claims.evaluate(ledger, tables, readings=readings)
-io.write_csv(results, out / "claims_results.csv")
-io.write_csv(claims.summary(results), out / "summary.csv")
-io.write_csv(claims.reading_sensitivity(results), out / "reading_sensitivity.csv")
+results = pd.read_csv(Path(claims_dir) / "claims_results.csv")
 
 # %% [markdown]
 # ## Can each claim's check come out false?
 #
 # Every claim over both models and every reading: how often its check fails. A claim the
 # ledger marks "not diagnostic" must never fail; if one does, the mark is wrong and the
-# notebook stops (rule: `data/claims_README.md`, "Claims that cannot fail").
+# pipeline stops (rule: `data/claims_README.md`, "Claims that cannot fail"). Shown: the
+# claims that cannot fail, or always hold.
 
 # %%
-diagnostic = claims.diagnostic_table(results, ledger)
-io.write_csv(diagnostic, out / "diagnostic.csv")
-claims.check_marks(diagnostic)
+diagnostic = pd.read_csv(Path(claims_dir) / "diagnostic.csv")
 diagnostic[diagnostic["finding"].str.startswith(("not diagnostic", "holds"))]
 
 # %% [markdown]
 # ## Verdict counts per model and saddle height of the crank-speed figures
 
 # %%
-claims.summary(results).pivot_table(index=["model", "figure_saddle_pct"], columns="verdict",
-                                    values="n_claims")
+pd.read_csv(Path(claims_dir) / "summary.csv").pivot_table(
+    index=["model", "figure_saddle_pct"], columns="verdict", values="n_claims")
 
 # %% [markdown]
 # ## Verdicts under each model's default reading
@@ -106,7 +89,7 @@ claims.default_verdicts(results).pivot_table(index="verdict", columns="model",
 # ## Claims whose verdict changes with the reading
 
 # %%
-sens = claims.reading_sensitivity(results)
+sens = pd.read_csv(Path(claims_dir) / "reading_sensitivity.csv")
 sens[sens["changes"]]
 
 # %% [markdown]

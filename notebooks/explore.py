@@ -57,6 +57,7 @@ import matplotlib.pyplot as plt
 from IPython.display import Markdown
 
 from cyclimb.app import explore
+from cyclimb.figures import save_figure
 
 plt.style.use("cyclimb.figures.paper")
 state = explore.State(rpm=rpm, accel=accel_m_s2, saddle_pct=saddle_pct, height=height_m,
@@ -72,5 +73,5 @@ if interactive and explore.has_frontend():
     display(explorer.widget())  # noqa: F821 (IPython builtin)
 else:
     Path(fig_dir).mkdir(parents=True, exist_ok=True)
-    explorer.fig.savefig(Path(fig_dir) / "explorer.png", metadata={"Software": None})
+    save_figure(explorer.fig, "explorer", fig_dir, registered=False)
     display(explorer.fig)  # noqa: F821 (IPython builtin)

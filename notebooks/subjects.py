@@ -25,125 +25,104 @@
 # joint). The rating scale is never defined, so everything below treats it as ordinal:
 # ranks, not distances.
 #
-# **What to change.** Nothing needs changing to run it; `model_averages_csv` empty skips the
-# comparison with the model. Run from JupyterLab, everything it writes goes to `scratch/` at
-# the top of the project (git ignores it, the pipeline never reads it); only the pipeline
-# (`snakemake`), which passes its own output paths, writes `results/stats/` and
-# `figures/subjects/`.
+# **Where the numbers come from.** The pipeline's rule `subject_tables` computes every
+# statistic (`cyclimb.evidence.subject_tables`) and writes one table per analysis to
+# `results/stats/`; this notebook reads those tables, explains them and draws Figure 3.1
+# from the responses themselves.
+#
+# **What to change.** Nothing needs changing to run it; `stats_dir` points at the tables
+# (rerun `snakemake results/stats/friedman.csv` after changing the data). Run from
+# JupyterLab, everything it writes goes to `scratch/` at the top of the project (git
+# ignores it, the pipeline never reads it); only the pipeline (`snakemake`), which passes
+# its own output paths, writes `results/stats/` and `figures/subjects/`.
 
 # %% tags=["parameters"]
 responses_csv: str = "../data/subject_responses.csv"  # tidy transcription of Tables 3.1-3.6
 responses_sha256: str = "../data/subject_responses.sha256"  # its sha256, checked on loading
-summary_rows_csv: str = "../data/table_summary_rows.csv"  # the printed "mean ± SD" rows
-out_dir: str = "../scratch/stats"  # CSV tables are written here
+stats_dir: str = "../results/stats"  # the tables of rule subject_tables
 fig_dir: str = "../scratch/figures/subjects"  # fig3_01.png (and .pdf)
 formats: str = "png"  # figure files to write: png, or png,pdf for vector copies too
-model_averages_csv: str = ""  # model mean abs moment per saddle height; empty skips agreement
-bootstrap_resamples: int = 999  # subject-bootstrap resamples of the Firth odds ratios' intervals
 
 # %%
 from cyclimb.app.notebook_params import check_parameters
 
 check_parameters("subjects", globals())  # a bad value stops here, named in one line
 
-from pathlib import Path
-
 import matplotlib.pyplot as plt
-import pandas as pd
 
-from cyclimb.evidence import model_agreement, stats, stats_ordinal
-from cyclimb.figures import save_figure
-from cyclimb.figures.style import FULL_WIDTH_IN
-from cyclimb.figures.subjects import plot_subject_responses
+from cyclimb.evidence import subject_tables
+from cyclimb.evidence.subject_data import load_responses
+from cyclimb.figures import save_figure, subjects
 
 plt.style.use("cyclimb.figures.paper")
-out, figs = Path(out_dir), Path(fig_dir)
-out.mkdir(parents=True, exist_ok=True)
-figs.mkdir(parents=True, exist_ok=True)
+responses = load_responses(responses_csv, sha256_path=responses_sha256)
+tables = subject_tables.read_tables(stats_dir)
 
 # %% [markdown]
-# ## Load (with sha256 check) and recompute the printed "mean ± SD" rows
+# ## The printed "mean ± SD" rows, recomputed
+# Each printed row of Tables 3.1-3.6 recomputed from the transcribed data, with the sample
+# and the population SD; `sd_matches` says which one the thesis printed. Shown: the rows
+# where neither matches or the mean does not.
 
 # %%
-responses = stats.load_responses(responses_csv, sha256_path=responses_sha256)
-printed = pd.read_csv(summary_rows_csv, dtype=str)
-summary = stats.check_summary_rows(responses, printed)
-summary.to_frame().to_csv(out / "summary_row_check.csv", index=False)
-print("SD used by the thesis:", summary.sd_kind_used())
-summary.to_frame().query("sd_matches == 'neither' or not mean_matches")
+tables["summary_row_check"].query("sd_matches == 'neither' or not mean_matches")
 
 # %% [markdown]
 # ## Descriptives
+# Median, interquartile range, mean and both SDs of every variable, per table and per
+# saddle height (`descriptives_by_table.csv`, `descriptives_by_saddle.csv`).
 
 # %%
-stats.describe(responses, by="table").to_frame().to_csv(out / "descriptives_by_table.csv",
-                                                          index=False)
-stats.describe(responses, by="saddle_pct").to_frame().to_csv(out / "descriptives_by_saddle.csv",
-                                                               index=False)
+tables["descriptives_by_saddle"]
 
 # %% [markdown]
 # ## Within-subject effect of saddle height: Friedman, pairwise Wilcoxon (Holm)
 # The Friedman p-value is exact (all 6^10 within-subject orderings, by convolution); the
-# chi-square approximation is shown beside it, labelled asymptotic.
+# chi-square approximation is shown beside it, labelled asymptotic. Kendall's W is the
+# agreement among subjects (0 none, 1 all rank the heights alike).
 
 # %%
-friedman = stats.friedman_by_joint(responses).to_frame()
-friedman.to_csv(out / "friedman.csv", index=False)
-pairwise = stats.pairwise_wilcoxon(responses).to_frame()
-pairwise.to_csv(out / "pairwise_wilcoxon.csv", index=False)
-friedman[["joint", "chi2", "pvalue", "pvalue_asymptotic", "kendalls_w", "mean_ranks"]]
+tables["friedman"][["joint", "chi2", "pvalue", "pvalue_asymptotic", "kendalls_w", "mean_ranks"]]
+
+# %%
+tables["pairwise_wilcoxon"]
 
 # %% [markdown]
 # ## Ordinal model (proportional odds) and its check
 # Convergence, the Hessian's condition number and a separation check are written to the
 # table. No p-value is reported from this model (ten subject clusters; rules in
 # `data/subject_responses.README.md`): Firth-penalised odds ratios with subject-bootstrap
-# intervals take its place.
+# intervals take its place. Then the check of the proportional-odds assumption, and what
+# the data cannot tell (`limitations.txt`).
 
 # %%
-fit = stats_ordinal.fit_proportional_odds(responses, n_boot=int(bootstrap_resamples))
-fit.to_frame().to_csv(out / "ordinal_fit.csv", index=False)
-po = stats_ordinal.check_proportional_odds(responses, fit)
-po.to_frame().to_csv(out / "po_check.csv", index=False)
-limits = stats_ordinal.limitations_statement(po.verdict)
-(out / "limitations.txt").write_text(limits + "\n")
-print(f"converged: {fit.converged}, Hessian condition: {fit.hessian_condition:.3g}, "
-      f"separated: {fit.separated}", "|", fit.flags or "no flags", "|", po.verdict)
-fit.to_frame()[["term", "odds_ratio", "odds_ratio_firth", "odds_ratio_firth_low",
-                "odds_ratio_firth_high"]]
-print(limits)
+tables["ordinal_fit"][["term", "odds_ratio", "odds_ratio_firth", "odds_ratio_firth_low",
+                       "odds_ratio_firth_high", "converged", "hessian_condition", "separated"]]
+
+# %%
+print(tables["po_check"]["verdict"].iloc[0], tables["limitations"], sep="\n\n")
 
 # %% [markdown]
-# ## Athletic vs non-athletic (exact permutation, 45 relabelings)
+# ## Athletic vs non-athletic (exact permutation, 45 relabelings), and power
+# What two athletes can and cannot show; then how many subjects a test of knee 95 % vs
+# 75 % would need.
 
 # %%
-group = stats_ordinal.group_permutation_test(responses).to_frame()
-group.to_csv(out / "group_permutation.csv", index=False)
-print(group["statement"].iloc[0])
+print(tables["group_permutation"]["statement"].iloc[0])
+print(tables["power_knee_95_vs_75"]["statement"].iloc[0])
 
 # %% [markdown]
-# ## Power: knee 95 % vs 75 %
+# ## Agreement with the model's ordering
+# Whether the subjects order the three heights as the model's average moments do (rule
+# `model_averages`; absent when the pipeline ran without them).
 
 # %%
-power = stats_ordinal.power_knee_95_vs_75(responses, fit)
-power.to_frame().to_csv(out / "power_knee_95_vs_75.csv", index=False)
-print(power.statement)
-
-# %% [markdown]
-# ## Agreement with the model's ordering (skipped when `model_averages_csv` is empty)
-
-# %%
-if model_averages_csv:
-    agreement = model_agreement.ordering_agreement(responses, pd.read_csv(model_averages_csv))
-    agreement.to_frame().to_csv(out / "ordering_agreement.csv", index=False)
-else:
-    print("model_averages_csv is empty: ordering agreement skipped")
+tables.get("ordering_agreement")
 
 # %% [markdown]
 # **Figure 3.1 (compendium).** Each subject's rating at the three saddle heights, one panel
 # per joint (Tables 3.1-3.6); athletes F and J dashed. Small vertical offsets separate ties.
 
 # %%
-fig, axes = plt.subplots(1, 3, figsize=(FULL_WIDTH_IN, 2.6), sharey=True, layout="constrained")
-plot_subject_responses(axes, responses)
-save_figure(fig, "fig3_01", figs, formats=formats.split(","))
+save_figure(subjects.subject_responses_figure(responses), "fig3_01", fig_dir,
+            formats=formats.split(","))

@@ -29,11 +29,17 @@
 # Kautz et al. 1991). Assumptions: `data/validation_README.md`,
 # `data/published_values_README.md`.
 #
+# **Where the numbers come from.** The notebook computes no verdict: the pipeline's steps
+# wrote the tables it shows (`results/validation/<model>/`: rule `published_study` the
+# model's values, rule `validation_tables` the verdicts and the status table, rules
+# `constant_power` and `measured_loads` their studies); the notebook reads them, draws the
+# figures with `cyclimb.figures` and explains them.
+#
 # **What to change.** `model` (`"printed"`: the equations as printed; `"consistent"`: the
-# re-derived model) and, with it, the paths of its tables; `saddle_pct` or `accel_m_s2`. Run
-# from JupyterLab, everything it writes goes to `scratch/` at the top of the project (git
-# ignores it, the pipeline never reads it); only the pipeline (`snakemake`), which passes
-# its own output paths, writes `figures/` and `results/`.
+# re-derived model) and, with it, `tables_dir`; `saddle_pct` or `accel_m_s2` for the
+# figures. Run from JupyterLab, everything it writes goes to `scratch/` at the top of the
+# project (git ignores it, the pipeline never reads it); only the pipeline (`snakemake`),
+# which passes its own output paths, writes `figures/` and `results/`.
 #
 # **Words used below.** A *reading* is one way of taking something the thesis leaves open
 # (how saddle height is measured, which way the foot angle is counted); each model has a
@@ -44,27 +50,18 @@
 
 # %% tags=["parameters"]
 model = "consistent"  # "printed" or "consistent"
-profiles_csv = "../results/sweeps/consistent/profiles.csv"  # per-angle sweep table
-out_dir = "../scratch/validation/consistent"  # CSV tables and the validation plots
-fig_dir = "../scratch/figures/consistent"  # registered figures fig4_66 ... fig4_71b
+sweeps_dir = "../results/sweeps"  # <model>/profiles.csv (per-angle sweep table), reach.csv
+# the model's validation tables: published_study, constant_power, validation_tables and
+# (consistent model only) measured_loads rules (workflow/rules/validation.smk)
+tables_dir = "../results/validation/consistent"
+published_csv = "../data/published_values.csv"  # published values, quotes and rules
+out_dir = "../scratch/validation/consistent"  # the plots constant_power and measured_loads
+fig_dir = "../scratch/figures/consistent"  # registered figures fig8_01, fig4_66 ... fig4_71b
 formats = "png"  # their files: png, or png,pdf for vector copies too
 status_csv = "../scratch/figstatus/consistent/validation.csv"  # figure,status for the index
-reach_csv = "../results/sweeps/reach.csv"  # reachable saddle heights per model and reading
 saddle_pct = 100.0  # Figs 4.66-4.68: not stated (pipeline default); 4.69-4.71: 100 %
 accel_m_s2 = 0.0  # Figs 4.69-4.71: not stated; zero is constant crank speed (Hull and Jorge)
 friction_coeff = 0.0  # not given in the thesis
-# measured_{profiles,peaks,status}.csv of the measured-load study (consistent model only;
-# workflow/rules/validation.smk, rule measured_loads)
-measured_dir = "../results/validation/consistent"
-published_csv = "../data/published_values.csv"  # published values, quotes and rules
-# the primary comparison of each published value, declared before computing
-protocol_csv = "../data/validation_protocol.csv"
-# model values per published value, load and reading (rule published_study)
-model_values_csv = "../results/validation/consistent/published_model_values.csv"
-# optimum cadence against power (rule published_study)
-cadence_map_csv = "../results/validation/consistent/optimum_cadence_vs_power.csv"
-# powers at which those optima cross 95, 100 and 105 rpm (rule published_study)
-bands_csv = "../results/validation/consistent/optimum_cadence_bands.csv"
 only = ""  # comma-separated figure ids to draw (a reduced run); "" all, "none" none
 
 # %%
@@ -72,26 +69,13 @@ from cyclimb.app.notebook_params import check_parameters
 
 check_parameters("validation", globals())  # a bad value stops here, named in one line
 
-from pathlib import Path
-
 import matplotlib.pyplot as plt
-import pandas as pd
 
-from cyclimb import io
-from cyclimb.evidence import published, reference
-from cyclimb.figures import figures_for, get_figure, load_registry, save_figure
-from cyclimb.figures import validation as vfig
-from cyclimb.figures.style import FULL_WIDTH_IN, not_reachable_panel
+from cyclimb.figures import save_figure
+from cyclimb.figures import validation_figures as vfig
 
 plt.style.use("cyclimb.figures.paper")
-out, figs = Path(out_dir), Path(fig_dir)
-out.mkdir(parents=True, exist_ok=True)
-profiles = pd.read_csv(profiles_csv)
-reachable = vfig.reachable_text(pd.read_csv(reach_csv), profiles, model)
-ref_status = reference.reference_status()
-keep = {f for f in only.split(",") if f}
-drawn = [f for f in figures_for("validation") if not keep or f in keep]
-checks = []
+tables = vfig.load_tables(sweeps_dir, tables_dir, model, published_csv=published_csv)
 
 # %% [markdown]
 # ## Published values beside the model
@@ -105,40 +89,7 @@ checks = []
 # verdict: `published_sensitivity.csv`.
 
 # %%
-pub = published.load_published(published_csv)
-protocol = published.load_protocol(protocol_csv, pub)
-values = published.compare(pub, pd.read_csv(model_values_csv))
-io.write_csv(values, out / "published_values.csv")
-summary = published.primary(values, protocol)
-io.write_csv(summary, out / "published_summary.csv")
-sensitivity = published.sensitivity(values, protocol)
-io.write_csv(sensitivity, out / "published_sensitivity.csv")
-same, analogue = (published.headline_counts(summary, k) for k in published.COMPARISON_KINDS)
-checks.append(("published_values", "ok", "primary comparison, same quantity: "
-               + ", ".join(f"{n} {w}" for w, n in same.items()) + "; analogues: "
-               + ", ".join(f"{n} {w}" for w, n in analogue.items())))
-summary[["verdict_unit", "comparison_kind", "power", "model_value", "verdict"]]
-
-# %% [markdown]
-# **fig8_01**: cadence of least knee, hip and summed average against the modelled leg's mean
-# crank power (solid: vertical foot, dashed: horizontal foot; vertical saddle reading), with
-# MacIntosh et al. (2000) at half their two-leg power and the published 95-100 and 105 rpm.
-
-# %%
-cadence_map = pd.read_csv(cadence_map_csv)
-fig, axes = plt.subplots(1, 3, figsize=(7.5, 3.8), layout="constrained", sharex=True,
-                         sharey=True)
-macintosh = pub[pub["id"].str.startswith("macintosh_2000")]
-for ax, joint in zip(axes, ("knee", "hip", "sum"), strict=True):
-    vfig.plot_optimum_cadence_map(ax, cadence_map, joint=joint, published=macintosh,
-                                  legend=False)
-fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncols=3,
-           fontsize="x-small")
-fig_status = []
-if "fig8_01" in drawn:
-    save_figure(fig, "fig8_01", figs, formats=formats.split(","))
-    fig_status.append({"figure": "fig8_01", "status": "ok"})
-plt.close(fig)
+tables["published_summary"][vfig.SUMMARY_COLUMNS]
 
 # %% [markdown]
 # Where the knee and hip optima reach 95, 100 and 105 rpm (Hull et al. 1988: 95-100 rpm;
@@ -146,107 +97,56 @@ plt.close(fig)
 # crossing, per load and reading (empty: not reached within the power sweep).
 
 # %%
-bands = pd.read_csv(bands_csv)
-bands[bands["joint"].isin(["knee", "hip"])].drop(columns="model")
+tables["optimum_cadence_bands"].query("joint in ('knee', 'hip')").drop(columns="model")
 
 # %% [markdown]
-# ## Figures 4.66-4.71
+# ## The registered figures
+# **fig8_01**: cadence of least knee, hip and summed average against the modelled leg's mean
+# crank power (solid: vertical foot, dashed: horizontal foot; vertical saddle reading), with
+# MacIntosh et al. (2000) at half their two-leg power and the published 95-100 and 105 rpm.
+#
 # **Figs 4.66-4.68**: ankle (10 rpm), knee and hip (64 rpm) moments at 0, 3, 5 m/s^2.
 # **Figs 4.69a-4.71a**: 10, 80, 130 rpm at 100 % saddle height. **Figs 4.69b-4.71b**:
-# Redfield & Hull (1986), drawn only from a digitised file.
+# Redfield & Hull (1986), drawn only from a digitised file; none exists yet, so those
+# panels say "reference pending". Each figure's status (`ok`, `substituted: ...`,
+# `not_reachable: ...`, `reference_pending`) goes to the figure index.
 
 # %%
-for fid in drawn:
-    if get_figure(fid).kind == "validation_map":
-        continue  # fig8_01, drawn above
-    fig, ax = plt.subplots()
-    _, status = vfig.draw_validation_figure(ax, get_figure(fid), profiles, model=model,
-                                            saddle_pct=saddle_pct, accel_m_s2=accel_m_s2,
-                                            friction_coeff=friction_coeff, ref_status=ref_status,
-                                            reachable=reachable)
-    save_figure(fig, fid, figs, formats=formats.split(","))
-    plt.close(fig)
-    fig_status.append({"figure": fid, "status": status})
-io.write_csv(pd.DataFrame(fig_status), status_csv)
-pd.DataFrame(fig_status)
+vfig.make_figures(model, tables, vfig.Defaults(saddle_pct, accel_m_s2, friction_coeff), fig_dir,
+                  only=only, formats=formats.split(","), status_csv=status_csv)
 
 # %% [markdown]
 # ## Comparison metrics (model vs digitised reference; pending until a curve exists)
 
 # %%
-comparison = vfig.comparison_table(load_registry(), profiles, model=model, saddle_pct=saddle_pct,
-                                   accel_m_s2=accel_m_s2, friction_coeff=friction_coeff,
-                                   ref_status=ref_status)
-io.write_csv(comparison, out / "reference_comparison.csv")
-n_ok = int((comparison["status"] == "ok").sum())
-checks.append(("reference_comparison", "ok" if n_ok else "pending",
-               f"{n_ok} of {len(comparison)} references compared; no digitised curve for the rest"))
-comparison[["reference_id", "thesis_figure", "status", "reason"]]
+tables["reference_comparison"][["reference_id", "thesis_figure", "status", "reason"]]
 
 # %% [markdown]
 # ## Constant power: cadence minimising the knee and hip averages (published: ~105 rpm)
+# The cadence of least average per variant, saddle height and power factor; then the
+# averages against cadence (default options, highest reachable height).
 
 # %%
-# the constant-power study's tables (rule constant_power)
-cp_curves = pd.read_csv(out / "constant_power_curves.csv")
-cp_minima = pd.read_csv(out / "constant_power_minima.csv")
-PUBLISHED_OPTIMUM_RPM = float(cp_minima["published_rpm"].iloc[0])  # Redfield & Hull (1986)
-checks.append(("constant_power", "ok", "Redfield R, Hull ML (1986): hip and knee average "
-               "moments minimum near 105 rpm at constant power (data/published_values.csv)"))
-cp_minima.query("joint != 'ankle' and reachable").pivot_table(
-    index=["variant", "saddle_pct"], columns=["joint", "power_factor"], values="min_cadence_rpm")
-
-# %% [markdown]
-# Constant-power averages against cadence (default options, highest reachable height).
+vfig.minima_table(tables["constant_power_minima"])
 
 # %%
-ok = cp_curves.query("variant == 'default' and reachable")
-top = ok["saddle_pct"].max()
-fig, axes = plt.subplots(1, 2, figsize=(FULL_WIDTH_IN, 2.6), layout="constrained")
-for ax, joint in zip(axes, ("knee", "hip"), strict=True):
-    vfig.plot_constant_power(ax, ok[ok["saddle_pct"] == top], joint=joint,
-                             published_rpm=PUBLISHED_OPTIMUM_RPM)
-fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncol=2,
-           title=f"{model} model, saddle {top:g} %", fontsize="x-small")
-save_figure(fig, "constant_power", out, registered=False)
-plt.close(fig)
+save_figure(vfig.constant_power_figure(model, tables), "constant_power", out_dir, registered=False)
 
 # %% [markdown]
 # ## Measured loads (consistent model only) beside the thesis's 500 N
+# Peak moments under each load, then the moments under each load at the highest reachable
+# height (own cadences, no offset).
 
 # %%
-if model == "consistent":
-    m_prof, m_peaks, m_status = (pd.read_csv(Path(measured_dir) / f"measured_{t}.csv")
-                                 for t in ("profiles", "peaks", "status"))
-    checks += list(m_status.itertuples(index=False, name=None))
-else:
-    m_peaks = pd.DataFrame()
-    checks.append(("measured_loads", "skipped", "measured-load mode drives the consistent model "
-                   "only; the printed equations fix the pedal load (eqs 3.94, 3.96, 3.104)"))
-m_peaks.head(60)
+tables["measured_peaks"].head(60)
+
+# %%
+save_figure(vfig.measured_loads_figure(model, tables), "measured_loads", out_dir, registered=False)
 
 # %% [markdown]
-# Moments under each load at the highest reachable height (own cadences, no offset).
+# ## Status of every check
+# One row per check (rule `validation_tables`): the published values, the reference
+# comparison, the constant-power check and the measured loads.
 
 # %%
-if model == "consistent":
-    main = ~m_prof["load"].str.contains("seam_kept|_level")  # variants are in the tables
-    sel = m_prof[main & m_prof["reachable"] & (m_prof["pedal_offset_deg"] == 0)]
-    sel = sel[sel["saddle_pct"] == sel["saddle_pct"].max()]
-    own = sel.groupby("load")["cadence_rpm"].transform("min") == sel["cadence_rpm"]
-    frames = {k: g for k, g in sel[own].groupby("load", sort=False)}
-    fig, axes = plt.subplots(1, 3, figsize=(FULL_WIDTH_IN, 2.6), layout="constrained")
-    for ax, joint in zip(axes, ("ankle", "knee", "hip"), strict=True):
-        vfig.plot_measured(ax, frames, joint=joint, legend=False)
-    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncol=2,
-               title="consistent model, pedal load", fontsize="x-small")
-else:
-    fig, ax = plt.subplots(figsize=(FULL_WIDTH_IN, 2.6), layout="constrained")
-    not_reachable_panel(ax, "measured loads drive the consistent model only: the printed "
-                        "equations fix the pedal load (eqs 3.94, 3.96, 3.104)")
-save_figure(fig, "measured_loads", out, registered=False)
-plt.close(fig)
-
-# %%
-io.write_csv(pd.DataFrame(checks, columns=["check", "status", "reason"]), out / "status.csv")
-pd.DataFrame(checks, columns=["check", "status", "reason"])
+tables["status"]

@@ -24,7 +24,8 @@ TABLES = ("summary_row_check", "descriptives_by_table", "descriptives_by_saddle"
 
 
 def subject_tables(responses: pd.DataFrame, printed: pd.DataFrame,
-                   model_averages: pd.DataFrame | None = None) -> tuple[dict, str]:
+                   model_averages: pd.DataFrame | None = None, *,
+                   n_boot: int = 999) -> tuple[dict, str]:
     """Every statistic of the subject responses, one table each, and the limitations text.
 
     Parameters
@@ -36,6 +37,9 @@ def subject_tables(responses: pd.DataFrame, printed: pd.DataFrame,
     model_averages : DataFrame, optional
         The model's mean absolute moment per saddle height (``model_averages.csv``); None
         leaves out ``ordering_agreement``.
+    n_boot : int, optional
+        Subject-bootstrap resamples of the Firth odds ratios' intervals
+        (:func:`~cyclimb.evidence.stats_ordinal.fit_proportional_odds`).
 
     Returns
     -------
@@ -49,7 +53,7 @@ def subject_tables(responses: pd.DataFrame, printed: pd.DataFrame,
         :func:`~cyclimb.evidence.stats_ordinal.limitations_statement` of the
         proportional-odds check.
     """
-    fit = stats_ordinal.fit_proportional_odds(responses)
+    fit = stats_ordinal.fit_proportional_odds(responses, n_boot=n_boot)
     po = stats_ordinal.check_proportional_odds(responses, fit)
     tables = {
         "summary_row_check": stats.check_summary_rows(responses, printed),

@@ -31,7 +31,8 @@ NOTEBOOK_FIGURES = {f"{family}_figures" for family in ("profiles", "acceleration
 SWEEP_STEPS = {"sweep", "friction_table", "reach_table", "model_averages", "saddle_scan",
                "segments_table", "reading_sweeps"}
 MODEL_STEPS = {*SWEEP_STEPS, "measured_loads", "published_study", "constant_power"}
-MODEL_READERS = {*MODEL_STEPS, "uq_chunk", "uq_merge", "uq_sobol", "uncertainty",
+MODEL_READERS = {*MODEL_STEPS, "uq_chunk", "uq_merge", "uq_sobol", "uq_reference",
+                 "uncertainty",
                  "explore_notebook", "linkage_animation", "linkage_poses", "explorer_page",
                  "report_figures", "report", "claims", "subjects", "validation",
                  *NOTEBOOK_FIGURES}
@@ -39,6 +40,7 @@ MODEL_READERS = {*MODEL_STEPS, "uq_chunk", "uq_merge", "uq_sobol", "uncertainty"
 OVERLAYS = {f"{family}_overlay" for family in ("profiles", "acceleration", "cadence", "saddle",
                                                "friction", "validation")}
 FIGURE_READERS = {*NOTEBOOK_FIGURES, "figure_index", "subjects", "validation", "uncertainty",
+                  "validation_tables",
                   "explore_notebook", "linkage_animation", "linkage_poses", "explorer_page",
                   "report_figures", "report", *OVERLAYS}
 
@@ -51,17 +53,21 @@ READERS = {
     # Table 4.1's stated saddle range (cyclimb.model.readings), for the reach table's coverage
     "data/table4_1_sweeps.csv": {*SWEEP_STEPS, "report"},
     "data/figures.csv": FIGURE_READERS,
-    "data/claims.csv": {"claims", "report", "report_figures", "explorer_page", "figure_index",
-                        *OVERLAYS},
-    "data/subject_responses.csv": {"subjects", "claims", "report"},
-    "data/subject_responses.sha256": {"subjects", "claims"},
-    "data/table_summary_rows.csv": {"subjects", "report"},
+    "data/claims.csv": {"claim_tables", "report", "report_figures", "explorer_page",
+                        "figure_index", *OVERLAYS},
+    "data/subject_responses.csv": {"subjects", "subject_tables", "claim_tables", "report"},
+    "data/subject_responses.sha256": {"subjects", "subject_tables", "claim_tables"},
+    "data/table_summary_rows.csv": {"subject_tables", "report"},
     "data/external_sources.csv": {"measured_loads", "published_study", "report"},
-    "data/published_values.csv": {"published_study", "validation", "report"},
-    "data/validation_protocol.csv": {"validation", "report"},
-    "data/uncertainty_inputs.csv": {"uq_chunk", "uq_merge", "uq_sobol", "uncertainty", "report"},
-    "data/reference_curves/pending.csv": {"validation", "figure_index", *OVERLAYS},
-    "data/reference_curves/schema.json": {"validation", "figure_index", *OVERLAYS},
+    "data/published_values.csv": {"published_study", "validation", "validation_tables",
+                                  "report"},
+    "data/validation_protocol.csv": {"validation", "validation_tables", "report"},
+    "data/uncertainty_inputs.csv": {"uq_chunk", "uq_merge", "uq_sobol", "uq_reference",
+                                    "report"},
+    "data/reference_curves/pending.csv": {"validation", "validation_tables", "figure_index",
+                                          *OVERLAYS},
+    "data/reference_curves/schema.json": {"validation", "validation_tables", "figure_index",
+                                          *OVERLAYS},
     "data/errata.csv": {"report"},
     "data/equations.csv": {"report"},
     "data/errata_kinds.csv": {"report"},

@@ -83,17 +83,61 @@ def test_source_converts_to_a_clean_ipynb(path, tmp_path):
     papermill.inspect_notebook(str(ipynb))
 
 
+#: STYLE.md section 7: verdicts, tables and multi-panel figures live in the package.
+MAX_CODE_LINES = 30
+
+
+def code_lines(nb) -> list[str]:
+    """The lines of the code cells (the parameters cell included) that are neither blank
+    nor a comment."""
+    return [line for cell in nb.cells if cell.cell_type == "code"
+            for line in cell.source.splitlines()
+            if line.strip() and not line.strip().startswith("#")]
+
+
+def test_code_lines_counts_code_not_comments_or_markdown():
+    nb = jupytext.reads('# %% [markdown]\n# x = 1\n\n# %%\n# a comment\nx = 1\n\n'
+                        'y = (x,\n     2)  # two lines\n', fmt="py:percent")
+    assert code_lines(nb) == ["x = 1", "y = (x,", "     2)  # two lines"]
+
+
+@pytest.mark.parametrize("path", SOURCE_PARAMS)
+def test_notebook_has_at_most_30_code_lines(path):
+    """A notebook reads tables, calls figure functions and explains: at most
+    `MAX_CODE_LINES` non-blank, non-comment lines of code."""
+    lines = code_lines(jupytext.read(path, fmt="py:percent"))
+    assert len(lines) <= MAX_CODE_LINES, (
+        f"{path.name}: {len(lines)} code lines (at most {MAX_CODE_LINES}); move verdicts, "
+        "tables and multi-panel figures into cyclimb")
+
+
+@pytest.mark.parametrize("path", SOURCE_PARAMS)
+def test_notebook_writes_only_through_the_package(path):
+    """No ``.to_csv``, ``.savefig``, ``write_text`` or ``open(`` in a notebook: tables go
+    through cyclimb.io.write_csv, figures through cyclimb.figures.save_figure."""
+    text = "\n".join(code_lines(jupytext.read(path, fmt="py:percent")))
+    for call in (".to_csv(", ".savefig(", ".write_text(", "open("):
+        assert call not in text, f"{path.name} writes with {call}"
+
+
 def test_every_reader_of_the_subject_responses_checks_their_sha256():
-    """One check for all: a notebook that reads data/subject_responses.csv loads it with
-    load_responses(..., sha256_path=...), and its rule declares the .sha256 file."""
+    """One check for all: a notebook or pipeline step that reads data/subject_responses.csv
+    loads it with load_responses(..., sha256_path=...), and its rule declares the .sha256
+    file (a notebook's rule passes it with -p, a step's job names every input)."""
     readers = [p for p in SOURCES if "subject_responses" in p.read_text()]
-    assert {p.stem for p in readers} >= {"subjects", "claims"}
+    assert {p.stem for p in readers} >= {"subjects"}
     for path in readers:
         text = path.read_text()
         assert "load_responses(responses_csv, sha256_path=responses_sha256)" in text, path.name
         assert "read_csv(responses_csv" not in text, path.name
+    steps = [p for p in sorted((ROOT / "cyclimb" / "app" / "steps").glob("*.py"))
+             if 'inputs["responses"]' in p.read_text()]
+    assert {p.stem for p in steps} >= {"claims", "subjects"}
+    for path in steps:
+        assert ('load_responses(inputs["responses"], sha256_path=inputs["responses_sha256"])'
+                in path.read_text()), path.name
     rules = "\n".join(p.read_text() for p in (ROOT / "workflow" / "rules").glob("*.smk"))
-    assert rules.count("**RESPONSES") == len(readers)
+    assert rules.count("**RESPONSES") == len(readers) + len(steps)
     assert rules.count("-p responses_sha256 {input.responses_sha256:q}") == len(readers)
 
 
@@ -170,7 +214,7 @@ def test_notebooks_run_by_hand_write_to_scratch_only():
                 assert str(defaults[param]).startswith("../scratch/"), (
                     f"{name}.py: {param} = {defaults[param]!r} writes where the pipeline does")
                 checked += 1
-    assert checked >= 10  # fig_dir, out_dir and status_csv of the six notebooks
+    assert checked >= 8  # validation 3, chapter4 2, subjects, uncertainty, explore 1 each
 
 
 def test_jupytext_configuration_keeps_the_sources_as_committed(tmp_path):

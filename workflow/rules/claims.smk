@@ -1,6 +1,6 @@
 # Claims ledger (issue 6): every testable claim of chapters 4-5 against both models.
 
-EXTRA_TARGETS.append("results/claims/summary.csv")
+EXTRA_TARGETS.append("results/notebooks/claims.ipynb")
 
 
 rule reading_sweeps:
@@ -28,11 +28,10 @@ rule reading_sweeps:
         step("readings")
 
 
-rule claims:
+rule claim_tables:
     input:
         **RESPONSES,
-        **step_inputs(notebook="claims"),
-        nb="results/notebooks/src/claims.ipynb",
+        **step_inputs("claim_tables"),
         profiles=expand(rules.sweep.output.profiles, model=MODELS),
         averages=expand(rules.sweep.output.averages, model=MODELS),
         saddle_scan=expand(rules.saddle_scan.output.scan, model=MODELS),
@@ -42,29 +41,42 @@ rule claims:
         reach=rules.reach_table.output.reach,
         ledger="data/claims.csv",
     output:
-        nb="results/notebooks/claims.ipynb",
         results="results/claims/claims_results.csv",
         summary="results/claims/summary.csv",
         sensitivity="results/claims/reading_sensitivity.csv",
         diagnostic="results/claims/diagnostic.csv",
     log:
+        "logs/claim_tables.log",
+    conda:
+        CONDA_ENV
+    params:
+        # The default reading first: Figs 4.69-4.71 state 100 % (drawn at the nearest
+        # reachable height where a model cannot close it); then claims.other_saddle_pct.
+        job=step_job(
+            {
+                "models": MODELS,
+                "figure_saddle_pct": [
+                    config["figures"]["saddle_pct"],
+                    *config["claims"]["other_saddle_pct"],
+                ],
+            }
+        ),
+    shell:
+        step("claim_tables")
+
+
+rule claims:
+    input:
+        **step_inputs(notebook="claims"),
+        nb="results/notebooks/src/claims.ipynb",
+        tables=rules.claim_tables.output,
+    output:
+        nb="results/notebooks/claims.ipynb",
+    log:
         "logs/claims.log",
     conda:
         CONDA_ENV
     params:
-        sweeps_dir=lambda wc, input: folder(input.reach),
-        out_dir=lambda wc, output: folder(output.results),
-        models=",".join(MODELS),
-        # The default reading first: Figs 4.69-4.71 state 100 % (drawn at the nearest
-        # reachable height where a model cannot close it); then claims.other_saddle_pct.
-        figure_saddle=_csv(
-            [config["figures"]["saddle_pct"], *config["claims"]["other_saddle_pct"]]
-        ),
+        claims_dir=lambda wc, input: folder(input.tables[0]),
     shell:
-        papermill(
-            "-p sweeps_dir {params.sweeps_dir:q} -p out_dir {params.out_dir:q} "
-            "-p models {params.models} -p claims_csv {input.ledger:q} "
-            "-p responses_csv {input.responses:q} "
-            "-p responses_sha256 {input.responses_sha256:q} "
-            "-p figure_saddle_pct {params.figure_saddle} > {log} 2>&1"
-        )
+        papermill("-p claims_dir {params.claims_dir:q} > {log} 2>&1")

@@ -37,16 +37,33 @@ rule model_averages:
         step("model_averages")
 
 
+rule subject_tables:
+    input:
+        **RESPONSES,
+        **step_inputs("subject_tables"),
+        summary_rows="data/table_summary_rows.csv",
+        model_averages=rules.model_averages.output.averages,
+    output:
+        **{t: f"results/stats/{t}.csv" for t in STATS_TABLES},
+        limitations="results/stats/limitations.txt",
+    log:
+        "logs/subject_tables.log",
+    conda:
+        CONDA_ENV
+    params:
+        job=step_job({"bootstrap_resamples": config["subjects"]["bootstrap_resamples"]}),
+    shell:
+        step("subject_tables")
+
+
 rule subjects:
     input:
         **RESPONSES,
         **step_inputs(notebook="subjects"),
         nb="results/notebooks/src/subjects.ipynb",
-        summary_rows="data/table_summary_rows.csv",
-        averages=rules.model_averages.output.averages,
+        tables=rules.subject_tables.output,
     output:
         nb="results/notebooks/subjects.ipynb",
-        tables=expand("results/stats/{t}.csv", t=STATS_TABLES),
         figs=expand(
             "figures/subjects/{fig}.{ext}", fig=REGISTERED["subjects"], ext=FORMATS
         ),
@@ -55,16 +72,13 @@ rule subjects:
     conda:
         CONDA_ENV
     params:
-        out_dir=lambda wc, output: folder(output.tables[0]),
+        stats_dir=lambda wc, input: folder(input.tables[0]),
         fig_dir=lambda wc, output: folder(output.figs[0]),
         formats=FORMATS_ARG,
-        bootstrap=config["subjects"]["bootstrap_resamples"],
     shell:
         papermill(
             "-p responses_csv {input.responses:q} "
             "-p responses_sha256 {input.responses_sha256:q} "
-            "-p summary_rows_csv {input.summary_rows:q} -p out_dir {params.out_dir:q} "
-            "-p fig_dir {params.fig_dir:q} -p model_averages_csv {input.averages:q} "
-            "-p formats {params.formats} -p bootstrap_resamples {params.bootstrap} "
-            "> {log} 2>&1"
+            "-p stats_dir {params.stats_dir:q} -p fig_dir {params.fig_dir:q} "
+            "-p formats {params.formats} > {log} 2>&1"
         )

@@ -81,19 +81,36 @@ rule uq_sobol:
         step("uq_sobol", threads=True)
 
 
+rule uq_reference:
+    input:
+        **step_inputs("uq_reference"),
+        inputs=f"data/{UQ['inputs']}",
+        samples=expand(rules.uq_merge.output.samples, model=UQ["models"]),
+        averages=expand(rules.sweep.output.averages, model=UQ["models"]),
+    output:
+        excluded="results/uncertainty/excluded.csv",
+        nominal="results/uncertainty/nominal.csv",
+    log:
+        "logs/uncertainty/reference.log",
+    conda:
+        CONDA_ENV
+    params:
+        job=step_job(UQ),
+    shell:
+        step("uq_reference")
+
+
 rule uncertainty:
     input:
         **step_inputs(notebook="uncertainty"),
         nb="results/notebooks/src/uncertainty.ipynb",
-        inputs=f"data/{UQ['inputs']}",
         tables=expand(
             "results/uncertainty/{model}/{t}.csv", model=UQ["models"], t=UQ_TABLES
         ),
         samples=expand(rules.uq_merge.output.samples, model=UQ["models"]),
-        averages=expand(rules.sweep.output.averages, model=UQ["models"]),
+        reference=rules.uq_reference.output,
     output:
         nb="results/notebooks/uncertainty.ipynb",
-        excluded="results/uncertainty/excluded.csv",
         figs=expand(
             "figures/uncertainty/{fig}.{ext}",
             fig=REGISTERED["uncertainty"],
@@ -104,21 +121,14 @@ rule uncertainty:
     conda:
         CONDA_ENV
     params:
-        uq_dir=lambda wc, input: folder(folder(input.tables[0])),
-        sweeps_dir=lambda wc, input: folder(folder(input.averages[0])),
+        uq_dir=lambda wc, input: folder(input.reference[0]),
         fig_dir=lambda wc, output: folder(output.figs[0]),
         models=",".join(UQ["models"]),
-        inputs=UQ["inputs"],
         saddle=",".join(str(s) for s in UQ["conditions"]["saddle_pct"]),
-        rpm=UQ["conditions"]["claim_rpm"],
-        reference_saddle=UQ["conditions"]["sobol_saddle_pct"],
         formats=FORMATS_ARG,
     shell:
         papermill(
-            "-p uq_dir {params.uq_dir:q} -p sweeps_dir {params.sweeps_dir:q} "
-            "-p fig_dir {params.fig_dir:q} "
+            "-p uq_dir {params.uq_dir:q} -p fig_dir {params.fig_dir:q} "
             "-p models {params.models} -p saddle_pct {params.saddle} "
-            "-p inputs {params.inputs} -p excluded_csv {output.excluded:q} "
-            "-p rpm {params.rpm} -p reference_saddle_pct {params.reference_saddle} "
             "-p formats {params.formats} > {log} 2>&1"
         )

@@ -1,18 +1,11 @@
 # Model validation (thesis section 4.10): Figs 4.66-4.71, constant-power cadence check,
-# measured pedal loads, and the published values of data/published_values.csv (issue 16):
-# rule published_study computes the model's values (cyclimb.studies.published_study), the
-# validation notebook judges them (cyclimb.evidence.published) and draws fig8_01.
+# measured pedal loads, and the published values of data/published_values.csv:
+# rule published_study computes the model's values (cyclimb.studies.published_study), rule
+# validation_tables judges them (cyclimb.evidence.published) and writes the status table,
+# the validation notebook shows those tables and draws fig8_01 and Figs 4.66-4.71.
 # Figures come from the registry (notebook "validation").
 
 import json
-
-VALIDATION_TABLES = [
-    "status",
-    "reference_comparison",
-    "published_values",
-    "published_summary",
-    "published_sensitivity",
-]
 
 EXTRA_TARGETS.extend(expand("results/validation/{model}/status.csv", model=MODELS))
 # figures/index.csv reads every notebook's figure-status table (FIGURE_STATUS is a lazy input)
@@ -89,17 +82,52 @@ rule constant_power:
         step("constant_power")
 
 
+def measured_status(wildcards):
+    """The measured-load checks (rule measured_loads): the consistent model's only."""
+    return [] if wildcards.model != "consistent" else rules.measured_loads.output.status
+
+
+rule validation_tables:
+    input:
+        **step_inputs("validation_tables"),
+        profiles=rules.sweep.output.profiles,
+        published="data/published_values.csv",
+        protocol="data/validation_protocol.csv",
+        model_values=rules.published_study.output.model_values,
+        measured_status=measured_status,
+        references="data/reference_curves/pending.csv",
+        reference_schema="data/reference_curves/schema.json",
+        digitised=sorted(
+            str(p) for p in Path("data/reference_curves").glob("digitised/*.csv")
+        ),
+    output:
+        published_values="results/validation/{model}/published_values.csv",
+        published_summary="results/validation/{model}/published_summary.csv",
+        published_sensitivity="results/validation/{model}/published_sensitivity.csv",
+        reference_comparison="results/validation/{model}/reference_comparison.csv",
+        status="results/validation/{model}/status.csv",
+    log:
+        "logs/{model}/validation_tables.log",
+    conda:
+        CONDA_ENV
+    params:
+        job=step_job(
+            {k: config["figures"][k] for k in ("saddle_pct", "accel_m_s2", "friction_coeff")}
+        ),
+    shell:
+        step("validation_tables")
+
+
 rule validation:
     input:
         **step_inputs(notebook="validation"),
-        cp_curves=rules.constant_power.output.curves,
-        cp_minima=rules.constant_power.output.minima,
         nb="results/notebooks/src/validation.ipynb",
         profiles=rules.sweep.output.profiles,
         reach=rules.reach_table.output.reach,
         published="data/published_values.csv",
-        protocol="data/validation_protocol.csv",
-        model_values=rules.published_study.output.model_values,
+        tables=rules.validation_tables.output,
+        cp_curves=rules.constant_power.output.curves,
+        cp_minima=rules.constant_power.output.minima,
         cadence_map=rules.published_study.output.cadence_map,
         bands=rules.published_study.output.bands,
         measured=measured_inputs,
@@ -110,7 +138,6 @@ rule validation:
         ),
     output:
         nb="results/notebooks/{model}/validation.ipynb",
-        tables=expand("results/validation/{{model}}/{t}.csv", t=VALIDATION_TABLES),
         plots=expand(
             "results/validation/{{model}}/{p}.png",
             p=["constant_power", "measured_loads"],
@@ -124,13 +151,11 @@ rule validation:
     conda:
         CONDA_ENV
     params:
-        out_dir=lambda wc, output: folder(output.tables[0]),
+        sweeps_dir=lambda wc, input: folder(input.reach),
+        tables_dir=lambda wc, input: folder(input.tables[0]),
+        out_dir=lambda wc, output: folder(output.plots[0]),
         # the declared figures' folder (none declared: nothing is drawn, "none" below)
         fig_dir=lambda wc, output: folder(output.figs[0] if output.figs else output.nb),
-        # the measured-load tables (consistent model; the printed model reads none)
-        measured_dir=lambda wc, input: (
-            folder(input.measured[0]) if input.measured else folder(input.profiles)
-        ),
         # the declared figures ("none" when a reduced run selects none of them)
         only=(
             ",".join(FIGURES["validation"])
@@ -143,14 +168,10 @@ rule validation:
         formats=FORMATS_ARG,
     shell:
         papermill(
-            "-p model {wildcards.model} -p profiles_csv {input.profiles:q} "
+            "-p model {wildcards.model} -p sweeps_dir {params.sweeps_dir:q} "
+            "-p tables_dir {params.tables_dir:q} -p published_csv {input.published:q} "
             "-p out_dir {params.out_dir:q} -p fig_dir {params.fig_dir:q} "
-            "-p status_csv {output.figstatus:q} -p reach_csv {input.reach:q} "
-            "-p measured_dir {params.measured_dir:q} -p only '{params.only}' "
+            "-p status_csv {output.figstatus:q} -p only '{params.only}' "
             "-p saddle_pct {params.saddle} -p accel_m_s2 {params.accel} "
-            "-p friction_coeff {params.friction} "
-            "-p published_csv {input.published:q} -p protocol_csv {input.protocol:q} "
-            "-p model_values_csv {input.model_values:q} "
-            "-p cadence_map_csv {input.cadence_map:q} -p bands_csv {input.bands:q} "
-            "-p formats {params.formats} > {log} 2>&1"
+            "-p friction_coeff {params.friction} -p formats {params.formats} > {log} 2>&1"
         )

@@ -14,6 +14,11 @@ Modules
 - :mod:`~cyclimb.app.steps.published`: the published-values validation study.
 - :mod:`~cyclimb.app.steps.animation`: the linkage over one revolution as a GIF.
 - :mod:`~cyclimb.app.steps.uncertainty`: Monte Carlo chunks, their merge, Sobol indices.
+- :mod:`~cyclimb.app.steps.uq_reference`: the rows the uncertainty figures are read against.
+- :mod:`~cyclimb.app.steps.validation_verdicts`: the published verdicts, the reference
+  comparison and the validation's status table.
+- :mod:`~cyclimb.app.steps.claims`: the claims ledger judged.
+- :mod:`~cyclimb.app.steps.subjects`: the statistics of Tables 3.1-3.6.
 - :mod:`~cyclimb.app.steps.figures`: the both-models overlays, the figure index.
 - :mod:`~cyclimb.app.steps.report`: the HTML and PDF report.
 """
