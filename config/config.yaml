@@ -81,7 +81,7 @@ constant_power:
   # Multiples of P_ref = 500 N x 0.17 m x 64 rpm (Table 4.1, section 4.5).
   power_factors: [0.5, 1, 2]
 
-# The consistent model under measured pedal loads (issue 5): the section-4.6 heights it
+# The consistent model under measured pedal loads: the section-4.6 heights it
 # reaches [%]. The Kautz et al. cadence is published.kautz_cadence_rpm below.
 measured_loads:
   saddle_pct: [72, 75, 80]
@@ -108,7 +108,7 @@ report:
   diagram_crank_angle_deg: 60
   diagram_saddle_pct: 75
 
-# External measured pedal data (issue 5): "" (the default) downloads them from the pinned
+# External measured pedal data: "" (the default) downloads them from the pinned
 # public addresses of data/external_sources.csv, checks their sha256 and keeps them in
 # .cache/external/ inside the project; offline, the validation says it skipped them and
 # why. A local copy of the files (a folder with their relative paths) is used instead when
@@ -116,7 +116,7 @@ report:
 # CYCLIMB_EXTERNAL_MIRROR, which CI and the tests set.
 external_mirror: ""
 
-# Uncertainty, sensitivity and scale-out (issue 7). The cadence grid, accelerations,
+# Uncertainty, sensitivity and scale-out. The cadence grid, accelerations,
 # saddle heights, crank angles and the acceleration of the saddle and cadence families
 # are not repeated here: they are those of sweep, n_angles and figures.accel_m_s2 above
 # (cyclimb.app.config_check.uncertainty_settings). The defaults run in well under a
@@ -173,13 +173,13 @@ resources:
   uq_chunk: {mem_mb: 2000, runtime: 60}
   uq_sobol: {mem_mb: 2000, threads: 2}
 
-# Validation against published values (issue 16; issue 11 section 7): data/published_values.csv.
+# Validation against published values: data/published_values.csv.
 published:
   # Saddle and foot readings every published value is computed under. Foot: Fig 3.8
   # (vertical) or eq. 3.17 (horizontal); saddle: l_y (vertical) or the hip-crank line
   # (hypotenuse). Heights: the highest section-4.6 height the vertical-foot linkage reaches
-  # (80 %; it reaches 82.89 %), and half L for the horizontal foot (issue 11: no section-4.6
-  # height is reachable with it, max 54.82 %). The knee is put on the crank side of the
+  # (80 %; it reaches 82.89 %), and half L for the horizontal foot (no section-4.6 height
+  # is reachable with it, max 54.82 %). The knee is put on the crank side of the
   # hip-ankle line (cyclimb.model.crank_side_branch).
   #
   # First: the primary reading of data/validation_protocol.csv, the consistent model's
@@ -200,8 +200,8 @@ published:
   # Cadence grid of the optima [rpm]: not stated; wide enough to hold the published optima
   # (57-105 rpm) and most model optima (Table 4.1 row 12 spans 5-130 rpm).
   cadence_rpm: {start: 30, stop: 200, step: 1}
-  # Mean crank power of the modelled leg [W]: issue 11 asks 100-600 W; from 50 W to hold
-  # MacIntosh et al.'s 100 W (both legs) at half.
+  # Mean crank power of the modelled leg [W]: 100-600 W, and from 50 W to hold MacIntosh
+  # et al.'s 100 W (both legs) at half.
   power_W: {start: 50, stop: 600, step: 25}
   # Mean crank powers of the modelled leg [W] at which a value whose source states no
   # power is evaluated (data/validation_protocol.csv): the verdict is "undetermined: the

@@ -1,4 +1,4 @@
-# Claims ledger (issue 6): every testable claim of chapters 4-5 against both models.
+# Claims ledger: every testable claim of chapters 4-5 against both models.
 
 EXTRA_TARGETS.append("results/notebooks/claims.ipynb")
 

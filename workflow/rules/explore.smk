@@ -1,5 +1,5 @@
 # The student explorer (notebooks/explore.py) run once without widgets, and the animated
-# linkage of one revolution (issue 8).
+# linkage of one revolution.
 
 # The conditions and the animation's frames, dpi and speed: config "explore".
 EXPLORE = config["explore"]

@@ -1,4 +1,4 @@
-# Uncertainty, sensitivity and scale-out (issue 7): Monte Carlo over sample chunks, a merge,
+# Uncertainty, sensitivity and scale-out: Monte Carlo over sample chunks, a merge,
 # Sobol indices, and a notebook for the figures fig7_01-fig7_04.
 #
 # Chunks are independent jobs: sample i is drawn from the same stream whatever the number
