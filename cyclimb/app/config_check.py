@@ -37,9 +37,9 @@ __all__ = ["MAX_BASE_SAMPLES", "MAX_CHUNKS", "ConfigError", "check", "check_conf
 
 MAX_CHUNKS = 1000
 """Most Monte Carlo chunk jobs per model. Snakemake plans every job at start-up: a dry run
-with 1000 chunks for each of the two models (2036 jobs) took 8.3 s of CPU against 3.6 s
-for the default 4 chunks (44 jobs) on the development machine; the 20,000 chunks of
-issue 17 planned 40,007 jobs. 10^6 samples in 1000 chunks are 1000 samples per job."""
+with 1000 chunks for each of the two models (2036 jobs) costs about 8 s of CPU, against
+about 4 s for the default 4 chunks (44 jobs), where 20,000 chunks would plan 40,007 jobs.
+10^6 samples in 1000 chunks are 1000 samples per job."""
 
 MAX_BASE_SAMPLES = 1 << 16
 """Largest Saltelli base sample (2^16: 1,376,256 model runs, 983 s and 1.5 GiB in

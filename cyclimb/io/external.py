@@ -80,7 +80,7 @@ _PARK_CALDWELL_FIELDS = (("ap_force", "APF_Two_L", "N"), ("vertical_force", "VF_
                          ("pedal_angle", "Ang_Two_L", "deg"))
 
 
-class ExternalDataUnavailable(RuntimeError):  # noqa: N818 (name set by issue 5)
+class ExternalDataUnavailable(RuntimeError):  # noqa: N818 (a public name the pipeline catches)
     """An external file cannot be obtained (offline, no mirror, or no public address).
 
     The pipeline catches this to skip validation against measured data and report why.
