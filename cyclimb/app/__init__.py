@@ -27,6 +27,8 @@ Modules
 - :mod:`~cyclimb.app.explore_widgets`: its controls (ipywidgets) bound to the view.
 - :mod:`~cyclimb.app.explore_animation`: the one-revolution GIF command.
 - :mod:`~cyclimb.app.explore_page`: the report's explorer page (rule ``explore``).
+- :mod:`~cyclimb.app.data_tables`: the schema of every data table, checked before any
+  pipeline job starts.
 - :mod:`~cyclimb.app.report_figures`: the report's own figures (rule ``report_figures``).
 - :mod:`~cyclimb.app.extract_quotes`: what the thesis says about each figure, extracted
   once into ``data/thesis_quotes.csv``.
