@@ -199,6 +199,13 @@ def measured_inputs(wildcards):
     return list(rules.measured_loads.output)
 
 
+def measured_status(wildcards):
+    """The status table of the measured-load checks, for MEASURED_MODEL only."""
+    if wildcards.model != MEASURED_MODEL:
+        return []
+    return rules.measured_loads.output.status
+
+
 def config_sources():
     """Where `config` came from, in the order Snakemake merged it (each overrides the ones
     before it, key by key): the Snakefile's `configfile:`, each --configfile, then

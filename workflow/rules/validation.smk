@@ -82,11 +82,6 @@ rule constant_power:
         step("constant_power")
 
 
-def measured_status(wildcards):
-    """The measured-load checks (rule measured_loads): the consistent model's only."""
-    return [] if wildcards.model != "consistent" else rules.measured_loads.output.status
-
-
 rule validation_tables:
     input:
         **step_inputs("validation_tables"),
@@ -112,7 +107,10 @@ rule validation_tables:
         CONDA_ENV
     params:
         job=step_job(
-            {k: config["figures"][k] for k in ("saddle_pct", "accel_m_s2", "friction_coeff")}
+            {
+                k: config["figures"][k]
+                for k in ("saddle_pct", "accel_m_s2", "friction_coeff")
+            }
         ),
     shell:
         step("validation_tables")
