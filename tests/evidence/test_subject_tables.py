@@ -14,7 +14,8 @@ def computed():
     responses = load_responses(d / "subject_responses.csv",
                                sha256_path=d / "subject_responses.sha256")
     printed = pd.read_csv(d / "table_summary_rows.csv", dtype=str)
-    return st.subject_tables(responses, printed)
+    # The tables' shape and round trip do not depend on the resamples (config/ci.yaml's 20).
+    return st.subject_tables(responses, printed, n_boot=20)
 
 
 def test_one_table_per_analysis_and_no_agreement_without_model_averages(computed):
