@@ -296,11 +296,7 @@ def solve(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, model="consistent",
                     on_unreachable=on_unreachable, engine=engine, keep_state=keep_state)
     S, N, keep = prep.S, prep.N, prep.reachable.ravel()
     if prep.engine == "numba":
-        from cyclimb.model import kernel
-
-        with np.errstate(invalid="ignore", divide="ignore"):
-            out = kernel.moments(model, prep.opts, prep.q1, prep.P, keep,
-                                 parallel=_parallel(parallel, N * n_angles))
+        out = _kernel_moments(model, prep, keep, parallel)
         out = {j: {f.name: out[a, b] for b, f in enumerate(fields(JointMoment))}
                for a, j in enumerate(JOINTS)}
     elif keep_state:
@@ -373,11 +369,7 @@ def solve_reduced(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, reduce="mean
                     on_unreachable=on_unreachable, engine=engine, keep_state=False)
     S, N, keep = prep.S, prep.N, prep.reachable.ravel()
     if prep.engine == "numba":
-        from cyclimb.model import kernel
-
-        with np.errstate(invalid="ignore", divide="ignore"):
-            out = kernel.moments(model, prep.opts, prep.q1, prep.P, keep, reduce=reduce,
-                                 parallel=_parallel(parallel, N * n_angles))
+        out = _kernel_moments(model, prep, keep, parallel, reduce=reduce)
     else:
         blocks = _moments_blocks(model, prep.opts, prep.q1, prep.per, N, keep)
         out = np.stack([blocks[j]["total"] for j in JOINTS])
@@ -388,8 +380,17 @@ def solve_reduced(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, reduce="mean
                    values=out.reshape((3,) + S + tail), reachable=prep.reachable)
 
 
-def _parallel(parallel, points):
-    return points >= PARALLEL_POINTS if parallel is None else bool(parallel)
+def _kernel_moments(model, prep, keep, parallel, reduce=None):
+    """The compiled kernel's moments for :func:`solve` and :func:`solve_reduced`
+    (:func:`cyclimb.model.kernel.moments`), on numba's threads from
+    :data:`PARALLEL_POINTS` crank-angle points unless ``parallel`` says otherwise."""
+    from cyclimb.model import kernel
+
+    points = prep.N * prep.q1.size
+    threads = points >= PARALLEL_POINTS if parallel is None else bool(parallel)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return kernel.moments(model, prep.opts, prep.q1, prep.P, keep, reduce=reduce,
+                              parallel=threads)
 
 
 @dataclass(frozen=True)
