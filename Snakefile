@@ -10,13 +10,19 @@ from snakemake.utils import min_version
 min_version("9.0")
 
 
+# The start-up checks below keep what passed in .snakemake/cyclimb/ (cyclimb.app.startup),
+# keyed on the sha256 of what each depends on: a rerun repeats only the checks whose
+# inputs changed, and a bad file or value stops every run.
+from cyclimb.app import config_check
+from cyclimb.app.startup import Startup
+
+STARTUP = Startup()
+
 # A missing, empty, broken or non-mapping config file stops here with one line naming it
 # (Snakemake itself checks the --configfile files first, without naming them; `make` checks
 # those too, cyclimb.app.unlock).
-from cyclimb.app import config_check
-
 try:
-    config_check.check_config_files()
+    STARTUP.check_config_file("config/config.yaml")
 except config_check.ConfigError as err:
     sys.exit(f"error: {err}")
 
@@ -33,7 +39,9 @@ os.environ.update(
 # Types (nested --config values arrive as strings), the schema, then what a schema cannot
 # check (cyclimb.app.config_check); a bad value stops here with one line naming it.
 try:
-    config_check.load(config, "workflow/schemas/config.schema.yaml", "data/figures.csv")
+    STARTUP.load_config(
+        config, "workflow/schemas/config.schema.yaml", "data/figures.csv"
+    )
 except config_check.ConfigError as err:
     sys.exit(f"error: {err}")
 
@@ -82,9 +90,8 @@ check_data_inputs()
 # Every data table, against its schema (cyclimb.app.data_tables): a bad cell stops the run
 # here with one line naming file, line, column and value, before any job (whose outputs
 # Snakemake would remove) starts.
-from cyclimb.app.data_tables import check_tables
-
 try:
-    check_tables()
+    STARTUP.check_tables()
 except ValueError as err:
     sys.exit(f"error: {err}")
+STARTUP.save()

@@ -11,8 +11,6 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from cyclimb.io import json_schema
-
 
 class ConfigError(ValueError):
     """A configuration value the pipeline cannot use; the message is one line."""
@@ -84,6 +82,8 @@ def show(value) -> str:
 
 def validate(config: Mapping, schema: Mapping) -> None:
     """JSON-schema validation; the first error (in key order) raises one line naming the key."""
+    from cyclimb.io import json_schema  # loads jsonschema and pandas: only when validating
+
     validator = json_schema.draft202012(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: [str(p) for p in e.path])
     if errors:

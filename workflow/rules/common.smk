@@ -8,9 +8,7 @@ from pathlib import Path
 import csv
 import json
 
-from cyclimb.app import code_inputs
 from cyclimb.app import pipeline as pipeline_steps
-from cyclimb.io.external import resolve_mirror
 
 # figures.only (optional) restricts a run to some figure ids, e.g. the CI config.
 ONLY = config["figures"].get("only", [])
@@ -68,12 +66,13 @@ EXTRA_TARGETS = []
 def step_inputs(step=None, notebook=None, modules=()):
     """The code and data inputs of a step: the files of every ``cyclimb`` module the step's
     module (cyclimb.app.pipeline.STEPS) or the notebook notebooks/NAME.py imports, and the
-    data/ files those modules name (cyclimb.app.code_inputs)."""
+    data/ files those modules name (cyclimb.app.code_inputs, through the start-up cache).
+    """
     names = [*modules]
     if step is not None:
         names += ["cyclimb.app.pipeline", pipeline_steps.module_of(step)]
     path = None if notebook is None else f"notebooks/{notebook}.py"
-    return code_inputs.step_inputs(*names, notebook=path)
+    return STARTUP.step_inputs(*names, notebook=path)
 
 
 def _named(files, skip):
@@ -164,8 +163,7 @@ def external_mirror():
     """The measured-data mirror for the rules: config ``external_mirror`` (relative to the
     project), else $CYCLIMB_EXTERNAL_MIRROR, else "" (download into .cache/external/).
     """
-    mirror = resolve_mirror(config.get("external_mirror"))
-    return "" if mirror is None else str(mirror)
+    return STARTUP.mirror  # cyclimb.io.external.resolve_mirror of the checked config
 
 
 def check_data_inputs():
