@@ -16,6 +16,8 @@ Modules
   what it imports.
 - :mod:`~cyclimb.app.config_schema`: the configuration's types and JSON schema.
 - :mod:`~cyclimb.app.config_check`: what the schema cannot check in the configuration.
+- :mod:`~cyclimb.app.startup`: Snakemake's start-up checks and import scan, kept between
+  runs while what they depend on is unchanged.
 - :mod:`~cyclimb.app.notebook_params`: notebook parameters, checked before any work.
 - :mod:`~cyclimb.app.notebook_engine`: papermill's kernel engine, byte-reproducible
   notebooks.
