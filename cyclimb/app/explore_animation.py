@@ -1,7 +1,7 @@
 """The animation of one revolution: ``python -m cyclimb.app.explore --out x.gif``.
 
 :func:`write_animation` solves the revolution and writes the frames of
-:func:`cyclimb.figures.animation.revolution_animation` (the stick figure turning with the
+:func:`cyclimb.figures.animation.revolution_frames` (the stick figure turning with the
 crank while the three moment curves trace alongside) as an animated GIF (the pipeline's
 ``figures/animation/linkage_<model>.gif``); :func:`main` is its command line.
 """
@@ -30,9 +30,8 @@ def write_animation(state, path, *, n_frames=36, dpi=80, fps=12):
     Written under a temporary name and renamed.
     """
     import matplotlib.pyplot as plt
-    from matplotlib.animation import PillowWriter
 
-    from cyclimb.figures.animation import revolution_animation
+    from cyclimb.figures.animation import revolution_frames, save_gif
 
     view = update(state)
     q1 = pts = result = None
@@ -46,11 +45,11 @@ def write_animation(state, path, *, n_frames=36, dpi=80, fps=12):
         message = None
     except reach.SaddleHeightUnreachable as err:
         message = str(err)
-    fig, anim = revolution_animation(state, q1, pts, result, message,
-                                     limb_length_m=view.limb_length_m)
+    fig, frame, n = revolution_frames(state, q1, pts, result, message,
+                                      limb_length_m=view.limb_length_m)
     try:
         with io.atomic_path(path, parents=True) as tmp:
-            anim.save(tmp, writer=PillowWriter(fps=fps), dpi=dpi)
+            save_gif(fig, frame, n, tmp, fps=fps, dpi=dpi)
     finally:
         plt.close(fig)
     return message

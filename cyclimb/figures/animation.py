@@ -1,6 +1,7 @@
 """The one-revolution animation of the explorer's figure: the stick figure turns with the
 crank while the three moment curves trace alongside (drawn with
-:mod:`cyclimb.figures.linkage`; written by :func:`cyclimb.app.explore_animation.write_animation`).
+:mod:`cyclimb.figures.linkage`; written by :func:`cyclimb.app.explore_animation.write_animation`
+through :func:`save_gif`).
 """
 
 from __future__ import annotations
@@ -11,8 +12,8 @@ from .linkage import JOINTS, explorer_figure, move_stick_figure, plot_moments, p
 from .style import not_reachable_panel
 
 
-def revolution_animation(state, q1, pts, result, message, *, limb_length_m):
-    """The frames of one revolution as a matplotlib ``FuncAnimation`` (and its figure).
+def revolution_frames(state, q1, pts, result, message, *, limb_length_m):
+    """The frames of one revolution: the figure and a function that draws frame ``i`` on it.
 
     Parameters
     ----------
@@ -33,10 +34,12 @@ def revolution_animation(state, q1, pts, result, message, *, limb_length_m):
 
     Returns
     -------
-    fig, anim : Figure, FuncAnimation
+    fig : Figure
+    frame : callable
+        ``frame(i)`` draws frame ``i`` (0 to ``n_frames - 1``, in order).
+    n_frames : int
+        ``len(q1)``, or 1 when ``message`` is given.
     """
-    from matplotlib.animation import FuncAnimation
-
     fig, axes = explorer_figure()
     # Lines of the last fully drawn frame (stick figure; each joint's curve and dot), moved
     # in place while the linkage stays closed; a frame after one where it did not close is
@@ -90,6 +93,23 @@ def revolution_animation(state, q1, pts, result, message, *, limb_length_m):
             dot.set_data([deg], [total[i]])
         return []
 
-    anim = FuncAnimation(fig, frame, frames=1 if message else len(q1), blit=False,
-                         repeat=False)
-    return fig, anim
+    return fig, frame, 1 if message is not None else len(q1)
+
+
+def save_gif(fig, frame, n_frames, path, *, fps, dpi):
+    """Write frames ``frame(0)`` ... ``frame(n_frames - 1)`` of ``fig`` as an animated GIF
+    (matplotlib's ``PillowWriter``) at ``dpi`` and ``fps`` frames per second.
+
+    The same frames as ``FuncAnimation(fig, frame, frames=n_frames).save(path,
+    writer=PillowWriter(fps=fps), dpi=dpi)``, byte for byte (including its first call of
+    ``frame(0)`` before the frames are grabbed), with each frame rendered once: ``save``
+    also redraws the whole figure on screen after every frame, which doubles the work.
+    """
+    from matplotlib.animation import PillowWriter
+
+    writer = PillowWriter(fps=fps)
+    with writer.saving(fig, path, dpi):
+        frame(0)  # FuncAnimation's first draw, before the first grabbed frame
+        for i in range(n_frames):
+            frame(i)
+            writer.grab_frame()

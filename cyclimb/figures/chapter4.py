@@ -18,6 +18,9 @@ from dataclasses import dataclass, field
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from matplotlib.transforms import Bbox
 
 from .registry import FigureSpec
 from .style import (
@@ -296,6 +299,11 @@ def plot_selection(ax, sel: Selection, *, model_label: str = "", linestyle="-", 
     return ax
 
 
+def _draws_curves(sel: Selection) -> bool:
+    """Whether `draw` plots ``sel``'s rows (else its axes say "not reachable")."""
+    return not sel.rows.empty if sel.spec.kind == "average_vs_saddle" else sel.drawable
+
+
 def draw(spec: FigureSpec, model: str, tables: dict, defaults: Defaults, reach_text: str = "",
          others: dict | None = None):
     """Draw one registered figure of chapter 4 for one model. Returns ``(fig, status)``.
@@ -303,18 +311,18 @@ def draw(spec: FigureSpec, model: str, tables: dict, defaults: Defaults, reach_t
     ``tables`` holds ``profiles`` (per crank angle), ``averages`` (per condition) and
     ``friction`` DataFrames as written by the sweep rule. ``others`` maps other models
     to their tables: the figure then gets the axis limits that hold every model's
-    curves (`share_limits`), so the two models' figures can be compared by eye. The
-    legend, outside the axes, names the model.
+    curves (`share_limits`, with the other models' `data_limits`), so the two models'
+    figures can be compared by eye. The legend, outside the axes, names the model.
     """
     fig, ax = plt.subplots()
     sel = select(spec, model, tables, defaults, reach_text)
-    if spec.kind == "average_vs_saddle" and not sel.rows.empty:
+    if spec.kind == "average_vs_saddle" and _draws_curves(sel):
         plot_selection(ax, sel)
         ax.set_title(sel.title, fontsize="small")
         if sel.missing:
             ax.set_title("not reachable (not drawn): " + ", ".join(f"{m:g}" for m in sel.missing)
                          + " %", fontsize="x-small", color="C3")
-    elif not sel.drawable:
+    elif not _draws_curves(sel):
         not_reachable_panel(ax, f"not reachable under model '{model}': {sel.title}. "
                                 f"{reach_text}")
     else:
@@ -327,16 +335,48 @@ def draw(spec: FigureSpec, model: str, tables: dict, defaults: Defaults, reach_t
         "Acceleration\n(either model: eq. 3.15)"
     legend_outside(ax, title=title, fontsize="x-small", title_fontsize="x-small")
     if others:
-        share_limits(ax, [draw(spec, m, t, defaults, "")[0] for m, t in others.items()])
+        share_limits(ax, [data_limits(spec, m, t, defaults) for m, t in others.items()])
     return fig, sel.status
 
 
-def share_limits(ax, figs) -> None:
-    """Give ``ax`` the union of its data limits and those of the same figure of the other
-    models (``figs``, closed here), so both models are drawn on identical axes."""
-    boxes = [ax.dataLim] + [f.axes[0].dataLim for f in figs if f.axes[0].lines]
-    for f in figs:
-        plt.close(f)
+#: One off-screen axes that `data_limits` plots on and empties again: a new figure per
+#: call would cost about as much as drawing the figure itself.
+_SCRATCH: dict[str, Axes] = {}
+
+
+def _scratch_axes() -> Axes:
+    ax = _SCRATCH.get("ax")
+    if ax is None:
+        ax = _SCRATCH["ax"] = Figure().add_subplot()
+    for artist in [*ax.lines, *ax.texts]:
+        artist.remove()
+    if ax.legend_ is not None:
+        ax.legend_.remove()
+    ax.dataLim.set(Bbox.null())
+    ax.ignore_existing_data_limits = True
+    return ax
+
+
+def data_limits(spec: FigureSpec, model: str, tables: dict, defaults: Defaults) -> Bbox | None:
+    """The data limits of the axes `draw` gives figure ``spec`` for ``model`` (a copy of
+    its ``ax.dataLim``), or None when that figure has no curve (it is not reachable).
+
+    The curves are the same `plot_selection` draws, plotted on one reused off-screen
+    axes instead of a new figure.
+    """
+    sel = select(spec, model, tables, defaults)
+    if not _draws_curves(sel):
+        return None
+    ax = _scratch_axes()
+    plot_selection(ax, sel)
+    return ax.dataLim.frozen() if ax.lines else None
+
+
+def share_limits(ax, boxes) -> None:
+    """Give ``ax`` the union of its data limits and ``boxes``, the `data_limits` of the
+    same figure under the other models (None for one with no curve), so every model's
+    figure is drawn on identical axes."""
+    boxes = [ax.dataLim] + [b for b in boxes if b is not None]
     if not ax.lines or len(boxes) < 2:
         return
     x0, x1 = min(b.x0 for b in boxes), max(b.x1 for b in boxes)

@@ -11,7 +11,13 @@ from pathlib import Path
 
 from cyclimb import io
 
-from .style import FULL_WIDTH_IN, METADATA, FigureStyleError, figure_problems, legend_outside
+from .style import (
+    FULL_WIDTH_IN,
+    FigureStyleError,
+    figure_problems,
+    legend_outside,
+    savefig_kwargs,
+)
 
 #: Colour of each kind of row (the style's colour cycle).
 _COLOURS = {"reach": "0.8", "thesis": "C0", "flexion": "C2"}
@@ -100,7 +106,7 @@ def write_fit_summary(result, path):
         if problems:
             raise FigureStyleError("; ".join(dict.fromkeys(problems)))
         with plt.style.context("cyclimb.figures.paper"), io.atomic_path(path) as tmp:
-            fig.savefig(tmp, format="png", metadata=METADATA["png"])
+            fig.savefig(tmp, **savefig_kwargs("png"))
     finally:
         plt.close(fig)
     return path

@@ -119,3 +119,31 @@ def test_placeholder_panels_say_so_on_their_face(tmp_path):
         ax = Figure().subplots()
         ax.plot([0, 1], [0, 1])
         not_reachable_panel(ax, "x")
+
+
+def _idat_zlib_header(png: bytes) -> bytes:
+    """The first two bytes of the zlib stream of a PNG's first IDAT chunk."""
+    return png[png.index(b"IDAT") + 4:][:2]
+
+
+def test_png_holds_the_rendered_pixels_at_the_fixed_compress_level(tmp_path):
+    """The saved PNG decodes to exactly the RGBA image the figure renders (the level packs,
+    never changes, the pixels), and its zlib stream says level PNG_COMPRESS_LEVEL."""
+    import io
+    import zlib
+
+    from PIL import Image
+
+    from cyclimb.figures.style import PNG_COMPRESS_LEVEL
+
+    fig = _figure()
+    png = save_figure(fig, "fig4_01a", tmp_path)["png"].read_bytes()
+    decoded = np.asarray(Image.open(io.BytesIO(png)))
+    buf = io.BytesIO()
+    fig.savefig(buf, format="rgba")  # a fresh render at the style's dpi and tight bbox
+    assert decoded.shape[-1] == 4
+    rendered = np.frombuffer(buf.getvalue(), dtype=np.uint8).reshape(decoded.shape)
+    assert np.array_equal(decoded, rendered)
+    # the zlib header's FLEVEL bits (RFC 1950) name the level class the stream was packed at
+    assert _idat_zlib_header(png) == zlib.compress(b"x", PNG_COMPRESS_LEVEL)[:2]
+    assert _idat_zlib_header(png) != zlib.compress(b"x", 6)[:2]  # not Pillow's default
