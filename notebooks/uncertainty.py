@@ -52,13 +52,16 @@ from cyclimb.app.notebook_params import check_parameters
 check_parameters("uncertainty", globals())  # a bad value stops here, named in one line
 
 import matplotlib.pyplot as plt
+from IPython.display import Markdown
 
 from cyclimb.figures import save_figure
 from cyclimb.figures import uncertainty as fu
+from cyclimb.studies.uncertainty_reference import captions
 
 plt.style.use("cyclimb.figures.paper")
 model_list, formats_list = models.split(","), formats.split(",")
 uq = fu.load_tables(uq_dir, model_list)
+caption = captions(uq["nominal"])  # at the run's claim speed and reference height
 
 # %% [markdown]
 # ## What the sampling rule left out
@@ -90,9 +93,8 @@ save_figure(fu.claim_probability_figure(uq["claims"]), "fig7_01", fig_dir, forma
 # %%
 uq["distributions"].round(3)
 
-# %% [markdown]
-# **Figure 7.2.** Knee and hip averages at 64 rpm (75 % saddle height) over the inputs;
-# dashed: the Table 4.1 rider under each model's defaults (`nominal.csv`).
+# %%
+Markdown(caption["fig7_02"])
 
 # %%
 fig = fu.distributions_figure(uq["samples"], uq["nominal"])
@@ -112,15 +114,14 @@ uq["sobol"].pivot_table(index=["model", "input"], columns="output", values="ST")
 # %%
 fu.hinge_table(uq["sobol"])
 
-# %% [markdown]
-# **Figure 7.3.** Total- and first-order Sobol indices of the knee average, the hip average
-# and the knee-ankle gap at 64 rpm, 75 %.
+# %%
+Markdown(caption["fig7_03"])
 
 # %%
 save_figure(fu.sobol_figure(uq["sobol"], model_list), "fig7_03", fig_dir, formats=formats_list)
 
-# %% [markdown]
-# **Figure 7.4.** Saddle height of the least and greatest knee average at 64 rpm.
+# %%
+Markdown(caption["fig7_04"])
 
 # %%
 fig = fu.saddle_optima_figure(uq["samples"], saddle_pct.split(","))

@@ -9,6 +9,8 @@ and the Table 4.1 rider at the reference condition.
   reference condition of the uncertainty settings (crank speed ``claim_rpm``, saddle
   height ``sobol_saddle_pct``, acceleration ``cadence_accel_m_s2``, no friction), read
   from the sweep averages: the dashed line of Figure 7.2.
+- :func:`reference_condition`: that condition as the nominal table records it, and
+  :func:`captions`: the notebook's figure captions that name it.
 """
 
 from __future__ import annotations
@@ -80,3 +82,43 @@ def nominal_table(averages: Mapping[str, pd.DataFrame], conditions: Mapping) -> 
                              + "; expected 1 (list the condition in config sweep:)")
         rows.append(table[keep])
     return pd.concat(rows, ignore_index=True)
+
+
+def reference_condition(nominal: pd.DataFrame) -> dict:
+    """The reference condition of the uncertainty run, read from its :func:`nominal_table`.
+
+    Returns
+    -------
+    dict
+        ``cadence_rpm`` [rpm] (the claims' crank speed, ``claim_rpm``), ``accel_m_s2``
+        [m/s^2] and ``saddle_pct`` [%] (the Sobol reference height, ``sobol_saddle_pct``).
+
+    Raises
+    ------
+    ValueError
+        The table is empty, or its rows disagree on the condition.
+    """
+    cols = ("cadence_rpm", "accel_m_s2", "saddle_pct")
+    if nominal.empty:
+        raise ValueError("the nominal table has no row: no reference condition to name")
+    values = nominal.loc[:, list(cols)].drop_duplicates()
+    if len(values) != 1:
+        raise ValueError("the nominal table's rows name different reference conditions: "
+                         + values.to_string(index=False))
+    return {c: float(values[c].iloc[0]) for c in cols}
+
+
+def captions(nominal: pd.DataFrame) -> dict:
+    """Captions of Figures 7.2-7.4 (keys ``fig7_02`` ... ``fig7_04``) at the run's own
+    reference condition (:func:`reference_condition`)."""
+    ref = reference_condition(nominal)
+    at_rpm = f"{ref['cadence_rpm']:g} rpm"
+    at_ref = f"{at_rpm}, {ref['saddle_pct']:g} % saddle height"
+    return {
+        "fig7_02": f"**Figure 7.2.** Knee and hip averages at {at_ref} over the inputs; "
+                   "dashed: the Table 4.1 rider under each model's defaults (`nominal.csv`).",
+        "fig7_03": "**Figure 7.3.** Total- and first-order Sobol indices of the knee average, "
+                   f"the hip average and the knee-ankle gap at {at_ref}.",
+        "fig7_04": "**Figure 7.4.** Saddle height of the least and greatest knee average at "
+                   f"{at_rpm}.",
+    }
