@@ -62,10 +62,38 @@ def _pairwise_abs_sum(m0, dm, c, n):
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def _mean_abs_affine(M0, dM, coef, out):
+    """Every offset of one sample at once: the innermost loop runs over the offsets, so
+    the compiler evaluates several of them per vector instruction; each offset's eight
+    running sums take the angles in the order of :func:`_pairwise_abs_sum`."""
     n, A = M0.shape
+    C = coef.shape[0]
+    if A < 8:
+        for i in range(n):
+            for j in range(C):
+                out[i, j] = _pairwise_abs_sum(M0[i], dM[i], coef[j], A) / A
+        return
+    end = A - A % 8
+    acc = np.empty((8, C))
+    res = np.empty(C)
     for i in range(n):
-        for j in range(coef.shape[0]):
-            out[i, j] = _pairwise_abs_sum(M0[i], dM[i], coef[j], A) / A
+        m0, dm = M0[i], dM[i]
+        for t in range(8):
+            a, b, r = m0[t], dm[t], acc[t]
+            for j in range(C):
+                r[j] = abs(a + coef[j] * b)
+        for t in range(8, end):
+            a, b, r = m0[t], dm[t], acc[t % 8]
+            for j in range(C):
+                r[j] += abs(a + coef[j] * b)
+        for j in range(C):
+            res[j] = (((acc[0, j] + acc[1, j]) + (acc[2, j] + acc[3, j]))
+                      + ((acc[4, j] + acc[5, j]) + (acc[6, j] + acc[7, j])))
+        for t in range(end, A):
+            a, b = m0[t], dm[t]
+            for j in range(C):
+                res[j] += abs(a + coef[j] * b)
+        for j in range(C):
+            out[i, j] = res[j] / A
 
 
 def mean_abs_affine(M0, dM, coef) -> np.ndarray:
