@@ -250,8 +250,12 @@ def cadence_heights(specs, U, x, top_pct: dict, model) -> np.ndarray:
     i = [s.name for s in specs].index("cadence_saddle_pct")
     lo, hi = specs[i].parameters
     names = [o for o in MODEL_OPTIONS[model] if o in x]
-    combos = np.stack([np.asarray(x[o]) for o in names], axis=1)
-    top = np.array([top_pct[tuple(int(v) for v in c)] for c in combos])
+    by = {s.name: s for s in specs}
+    table = np.full([len(by[o].parameters) for o in names], np.nan)
+    for combo, t in top_pct.items():
+        table[combo] = t
+    top = table[tuple(np.asarray(x[o], np.int64) for o in names)] if names else \
+        np.full(len(U), top_pct[()])
     return lo + U[:, i] * (np.minimum(hi, top) - lo)
 
 
@@ -279,19 +283,19 @@ class Conditions:
     crossing_tolerance_rpm: float = 5.0
 
 
-def _segments(x, sel, opts) -> anthropometry.Segments:
-    """Segment parameters of the samples ``sel`` (eqs 3.113-3.115 and the sampled table
+def _segments(col, opts) -> anthropometry.Segments:
+    """Segment parameters of one group of samples (eqs 3.113-3.115 and the sampled table
     fractions; centres of mass at mid-length unless ``com_location='anthropometric'``),
-    as (n, 1) columns that broadcast with the conditions."""
-    col = lambda v: np.broadcast_to(np.asarray(v, float), sel.shape)[sel][:, None]  # noqa: E731
-    H = col(x["H"])
+    as (n, 1) columns that broadcast with the conditions; ``col(name)`` is the group's
+    input ``name`` as such a column."""
+    H = col("H")
     l_t, l_s, l_f = anthropometry.segment_lengths(H)
     out = {"l_f": l_f, "l_s": l_s, "l_t": l_t}
     for seg, k in SEGMENTS:
-        m = col(x[f"mass_fraction_{seg}"]) * col(x["M_R"])
+        m = col(f"mass_fraction_{seg}") * col("M_R")
         out[f"m_{k}"] = m
-        out[f"I_{k}cg"] = m * (col(x[f"gyration_fraction_{seg}"]) * out[f"l_{k}"]) ** 2
-        out[f"c_{k}"] = (col(x[f"com_fraction_{seg}"]) if opts.com_location == "anthropometric"
+        out[f"I_{k}cg"] = m * (col(f"gyration_fraction_{seg}") * out[f"l_{k}"]) ** 2
+        out[f"c_{k}"] = (col(f"com_fraction_{seg}") if opts.com_location == "anthropometric"
                          else np.full_like(H, 0.5))
     return anthropometry.Segments(**out)
 
@@ -328,28 +332,39 @@ def moments(specs, x, *, model, rpm, accel, saddle_pct, n_angles=72):
     M = np.empty((3, n) + rpm.shape[1:] + (n_angles,))  # every sample is in one combination
     ok_all = np.zeros(rpm.shape, dtype=bool)
     names = list(opts)
-    for combo in product(*(range(len(opts[o][1])) for o in names)):
-        sel = np.ones(n, dtype=bool)
-        for o, c in zip(names, combo, strict=True):
-            sel &= opts[o][0] == c
-        if not sel.any():
-            continue
-        chosen = Options(**{o: opts[o][1][c] for o, c in zip(names, combo, strict=True)})
-        chosen = chosen.resolve(model)
-        M[:, sel], ok_all[sel] = _solve_subset(model, chosen, x, sel, rpm[sel], accel[sel],
-                                               pct[sel], n_angles)
+    # Samples grouped by option combination (stable: each group in sample order), so that
+    # every group's inputs are contiguous slices of one sorted copy.
+    code = np.zeros(n, dtype=np.int64)
+    for o in names:
+        code = code * len(opts[o][1]) + opts[o][0]
+    order = np.argsort(code, kind="stable")
+    edges = np.flatnonzero(np.diff(code[order])) + 1
+    floats = {k: np.broadcast_to(np.asarray(v, float), (n,))[order] for k, v in x.items()
+              if k not in opts}
+    for a, b in zip(np.r_[0, edges], np.r_[edges, n], strict=True) if n else ():
+        chosen = Options(**{o: opts[o][1][opts[o][0][order[a]]] for o in names})
+        idx = order[a:b]
+        M[:, idx], ok_all[idx] = _solve_group(
+            model, chosen.resolve(model), lambda k, a=a, b=b: floats[k][a:b, None],
+            rpm[idx], accel[idx], pct[idx], n_angles)
     return M, ok_all
 
 
-def _solve_subset(model, opts, x, sel, rpm, accel, pct, n_angles):
-    """Total moments of the samples ``sel`` under one option combination, by
-    :func:`cyclimb.model.solve_reduced` (bit-identical to :func:`cyclimb.model.solve`'s)."""
-    col = lambda v: np.broadcast_to(np.asarray(v, float), sel.shape)[sel][:, None]  # noqa: E731
-    bike = replace(thesis_bike(), l_x=col(x["l_x"]), F_R=col(x["F_R"]))
-    rider = Rider(H=col(x["H"]), M_R=col(x["M_R"]))
+@lru_cache(maxsize=1)
+def _bike():
+    """The Table 4.1 bicycle (read once per process; the samples replace l_x and F_R)."""
+    return thesis_bike()
+
+
+def _solve_group(model, opts, col, rpm, accel, pct, n_angles):
+    """Total moments of one group of samples under one option combination (``col(name)``:
+    the group's input as an (m, 1) column), by :func:`cyclimb.model.solve_reduced`
+    (bit-identical to :func:`cyclimb.model.solve`'s)."""
+    bike = replace(_bike(), l_x=col("l_x"), F_R=col("F_R"))
+    rider = Rider(H=col("H"), M_R=col("M_R"))
     # Only the totals, on one thread: the samples are already spread over processes.
-    res = solve_reduced(rpm, accel, pct, col(x["mu"]), reduce="total", model=model,
-                        options=opts, rider=rider, bike=bike, segments=_segments(x, sel, opts),
+    res = solve_reduced(rpm, accel, pct, col("mu"), reduce="total", model=model,
+                        options=opts, rider=rider, bike=bike, segments=_segments(col, opts),
                         n_angles=n_angles, on_unreachable="mask", parallel=False)
     return res.values, res.reachable
 
@@ -430,21 +445,28 @@ def outcomes(specs, x, cond: Conditions, *, model, cadence=True) -> dict:
     s_cad = np.broadcast_to(np.asarray(x["cadence_saddle_pct"], float), (n,))
     # Columns: the three cadence solves at the claims' height (only with ``cadence``), the
     # three at the reference height, then one per saddle height.
+    # A saddle height at the reference condition is the reference column itself (same
+    # crank speed, acceleration and height): solved once, read twice.
     k = 3 if cadence else 0
-    rpm = np.array([r1, r2, r1][:k] + [r1, r2, r1] + [r1] * len(cond.saddle_pct))
+    same_ref = [bool(cond.saddle_accel == a0 and sp == cond.sobol_saddle_pct)
+                for sp in cond.saddle_pct]
+    solved = [sp for sp, dup in zip(cond.saddle_pct, same_ref, strict=True) if not dup]
+    col_of = np.cumsum([not dup for dup in same_ref]) + 2  # saddle j -> column - k
+    col_of = np.where(same_ref, 0, col_of).astype(np.intp)
+    rpm = np.array([r1, r2, r1][:k] + [r1, r2, r1] + [r1] * len(solved))
     accel = np.array([a0, a0, a0 + a1][:k] + [a0, a0, a0 + a1]
-                     + [cond.saddle_accel] * len(cond.saddle_pct))
+                     + [cond.saddle_accel] * len(solved))
     pct = np.concatenate([np.repeat(s_cad[:, None], k, axis=1),
                           np.full((n, 3), cond.sobol_saddle_pct),
-                          np.broadcast_to(cond.saddle_pct, (n, len(cond.saddle_pct)))], axis=1)
+                          np.broadcast_to(np.asarray(solved, float), (n, len(solved)))], axis=1)
     M, ok = moments(specs, x, model=model, rpm=np.broadcast_to(rpm, pct.shape),
                     accel=np.broadcast_to(accel, pct.shape), saddle_pct=pct, n_angles=cond.n_angles)
     out = {"reachable_ref": ok[:, k]}
     if cadence:
         out = {"reachable_cad": ok[:, 0]} | out | _cadence_family(M[:, :, 0:3], cond, a1, "cad")
     out |= _cadence_family(M[:, :, k:k + 3], cond, a1, "ref", at_claims=True)
-    avg = np.mean(np.abs(M[:, :, k + 3:]), axis=-1)  # (3, n, S)
-    ok_s = ok[:, k + 3:]
+    avg = np.mean(np.abs(M[:, :, k:]), axis=-1)[:, :, col_of]  # (3, n, S)
+    ok_s = ok[:, k:][:, col_of]
     order = np.argsort(cond.saddle_pct)
     sp = np.asarray(cond.saddle_pct, float)[order]
     knee, hip = avg[1][:, order], avg[2][:, order]
