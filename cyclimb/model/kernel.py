@@ -220,20 +220,31 @@ def _pairwise_abs_sum(a, n):
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _store(out, buf, mode, i, j, r):
-    """Write the 12 values of one point (:func:`_consistent_point`): every field (mode 0),
-    the totals (1), or the totals into the condition's buffer for the average (2)."""
-    if mode == 0:
-        out[0, 0, i, j], out[0, 1, i, j], out[0, 2, i, j] = r[0], r[1], r[2]
-        out[0, 3, i, j], out[0, 4, i, j] = r[3], 0.0
-        out[1, 0, i, j], out[1, 1, i, j], out[1, 2, i, j] = r[4], r[5], r[6]
-        out[1, 3, i, j], out[1, 4, i, j] = r[7], r[0]
-        out[2, 0, i, j], out[2, 1, i, j], out[2, 2, i, j] = r[8], r[9], r[10]
-        out[2, 3, i, j], out[2, 4, i, j] = r[11], r[4]
-    elif mode == 1:
-        out[0, 0, i, j], out[1, 0, i, j], out[2, 0, i, j] = r[0], r[4], r[8]
-    else:
-        buf[0, j], buf[1, j], buf[2, j] = r[0], r[4], r[8]
+def _field_rows(out, i):
+    """The 15 output rows of condition ``i`` (mode 0), joint by joint in :data:`FIELDS`
+    order: contiguous 1-D views, so the angle loops that fill them are vectorised."""
+    return (out[0, 0, i], out[0, 1, i], out[0, 2, i], out[0, 3, i], out[0, 4, i],
+            out[1, 0, i], out[1, 1, i], out[1, 2, i], out[1, 3, i], out[1, 4, i],
+            out[2, 0, i], out[2, 1, i], out[2, 2, i], out[2, 3, i], out[2, 4, i])
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _store_fields(w, j, r):
+    """Write the 12 values of one point (:func:`_consistent_point`) to every field of
+    :func:`_field_rows`: the ankle has no distal part, the knee's is the ankle's total and
+    the hip's the knee's."""
+    w[0][j], w[1][j], w[2][j], w[3][j], w[4][j] = r[0], r[1], r[2], r[3], 0.0
+    w[5][j], w[6][j], w[7][j], w[8][j], w[9][j] = r[4], r[5], r[6], r[7], r[0]
+    w[10][j], w[11][j], w[12][j], w[13][j], w[14][j] = r[8], r[9], r[10], r[11], r[4]
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _total_rows(out, buf, mode, i):
+    """The three totals' rows of condition ``i``: in ``out`` (mode 1) or in the
+    condition's buffer for the average (mode 2)."""
+    if mode == 1:
+        return out[0, 0, i], out[1, 0, i], out[2, 0, i]
+    return buf[0], buf[1], buf[2]
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -353,9 +364,17 @@ def _chunk_consistent(sq, cq, P, keep, vertical, knee_sign, tangential, travel_s
             _nan_condition(out, i)
             continue
         p = _row(P, i)
+        if mode == 0:
+            w = _field_rows(out, i)
+            for j in range(n):
+                r = _consistent_point(sq[j], cq[j], p, vertical, knee_sign, tangential,
+                                      travel_sign)
+                _store_fields(w, j, r)
+            continue
+        t0, t1, t2 = _total_rows(out, buf, mode, i)
         for j in range(n):
             r = _consistent_point(sq[j], cq[j], p, vertical, knee_sign, tangential, travel_sign)
-            _store(out, buf, mode, i, j, r)
+            t0[j], t1[j], t2[j] = r[0], r[4], r[8]
         _finish(out, buf, mode, i, n)
 
 
@@ -453,9 +472,15 @@ def _chunk_printed(sq, cq, P, keep, knee_sign, eq340, mode, out, t):
             _nan_condition(out, i)
             continue
         p = _row(P, i)
+        if mode == 0:
+            w = _field_rows(out, i)
+            for j in range(n):
+                _store_fields(w, j, _printed_point(sq[j], cq[j], p, knee_sign, eq340))
+            continue
+        t0, t1, t2 = _total_rows(out, buf, mode, i)
         for j in range(n):
             r = _printed_point(sq[j], cq[j], p, knee_sign, eq340)
-            _store(out, buf, mode, i, j, r)
+            t0[j], t1[j], t2[j] = r[0], r[4], r[8]
         _finish(out, buf, mode, i, n)
 
 
