@@ -63,7 +63,7 @@ def parameter_matrix(p: dict, N: int) -> np.ndarray:
         "xdd": p["accel"],
         "M_BR": bicycle.bicycle_rider_mass(p["M_B"], p["M_R"]),
     }
-    P = np.empty((N, len(PARAMS)))
+    P = np.empty((len(PARAMS), N)).T  # column-major: each parameter fills one contiguous run
     for k, name in enumerate(PARAMS):
         P[:, k] = derived[name] if name in derived else p[name]
     return P
@@ -147,12 +147,13 @@ def _closes_consistent(sq, cq, P, vertical, ok):
         k = l_c / l_f
         hi = (l_s + l_t) * (1 - MARGIN)
         lo = abs(l_s - l_t) * (1 + MARGIN)
+        row = ok[i]  # a contiguous row: the angle loop is vectorised
         for j in range(sq.shape[0]):
             s, c = sq[j], cq[j]
             _, _, efx, efy = _foot(s, k, vertical)
             dx, dy = l_x - (l_c * s + l_f * efx), l_y - (l_c * c + l_f * efy)
             d = math.sqrt(dx * dx + dy * dy)  # hypot to 1 ulp; the margin is 1e-9
-            ok[i, j] = (d < hi) and (d > lo)
+            row[j] = (d < hi) and (d > lo)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -174,10 +175,11 @@ def _printed_terms(s, c, l_y, l_c, l_f, l_s, l_t, l_x, eq340):
 def _closes_printed(sq, cq, P, eq340, ok):
     for i in range(P.shape[0]):
         l_y, l_c, l_f, l_s, l_t, l_x = P[i, 4], P[i, 6], P[i, 7], P[i, 8], P[i, 9], P[i, 10]
+        row = ok[i]
         for j in range(sq.shape[0]):
             _, _, A, B, _, disc = _printed_terms(sq[j], cq[j], l_y, l_c, l_f, l_s, l_t, l_x,
                                                  eq340)
-            ok[i, j] = (disc >= 0) and (abs(A + B) > MARGIN)
+            row[j] = (disc >= 0) and (abs(A + B) > MARGIN)
 
 
 
