@@ -17,6 +17,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 import pandas as pd
+from numba import njit
 
 from cyclimb.studies import uncertainty as uq
 
@@ -86,14 +87,39 @@ def design(specs, n_base: int, *, seed: int) -> tuple[dict, np.ndarray, dict]:
 
     Constant inputs are added at their only value so the model sees every input.
     """
-    from SALib.sample import sobol as sobol_sample
-
     prob = problem(specs)
-    U = sobol_sample.sample(prob, n_base, calc_second_order=False, seed=seed)
+    U = saltelli_sample(prob, n_base, seed=seed)
     n = len(U)
     col = {name: U[:, i] for i, name in enumerate(prob["names"])}
     x = {s.name: s.from_unit(col[s.name]) if s.varies else s.from_unit(np.zeros(n)) for s in specs}
     return prob, U, x
+
+
+def saltelli_sample(prob, n_base: int, *, seed: int) -> np.ndarray:
+    """``SALib.sample.sobol.sample(prob, n_base, calc_second_order=False, seed=seed)`` bit
+    for bit, shape (N (d + 2), d), without SALib's Python loop over the rows.
+
+    The same scrambled Sobol' base sequence (``scipy.stats.qmc.Sobol(2 d, seed=seed)``,
+    columns A = the first d, B = the last d) laid out in Saltelli's order: per base row
+    i, the row A_i, then for each input j the row A_i with column j taken from B_i, then
+    B_i; then SALib's ``scale_samples`` to the bounds. Ungrouped problems only.
+    ``tests/studies/test_uncertainty.py`` compares it with SALib.
+    """
+    from SALib.util import scale_samples
+    from scipy.stats import qmc
+
+    if prob.get("groups"):
+        raise ValueError("saltelli_sample handles ungrouped problems only")
+    D = prob["num_vars"]
+    base = qmc.Sobol(d=2 * D, scramble=True, seed=seed).random(n_base)
+    A, B = base[:, :D], base[:, D:]
+    S = np.empty((n_base, D + 2, D))
+    S[:, 0] = A
+    S[:, 1:D + 1] = A[:, None, :]
+    j = np.arange(D)
+    S[:, 1 + j, j] = B
+    S[:, D + 1] = B
+    return scale_samples(S.reshape(-1, D), prob)
 
 
 def analyze(prob, Y, *, num_resamples=200, conf_level=0.95, seed=0) -> pd.DataFrame:
@@ -127,10 +153,11 @@ def saltelli_indices(prob, Y, *, num_resamples, conf_level, seed) -> dict:
 
     The same estimators (Saltelli et al. 2010; SALib's ``first_order`` and ``total_order``)
     on the same bootstrap draws (``default_rng(seed).integers(N, size=(N, resamples))``),
-    evaluated by the same numpy operations in the same order; only what does not depend on
-    the input ``j`` (the resampled A and B, their variance and range) is computed once
-    instead of once per input and estimator, and each AB column is gathered from a
-    contiguous copy. ``tests/studies/test_uncertainty.py`` compares it with SALib.
+    evaluated by the same operations in the same order; only what does not depend on the
+    input ``j`` (the resampled A and B, their variance and range) is computed once instead
+    of once per input and estimator, and the resampled estimators' sums are taken without
+    the resampled arrays (:func:`_bootstrap_sums`). ``tests/studies/test_uncertainty.py``
+    compares it with SALib.
     """
     from warnings import warn
 
@@ -149,12 +176,13 @@ def saltelli_indices(prob, Y, *, num_resamples, conf_level, seed) -> dict:
     A, B, AB, _ = sobol_analyze.separate_output_values(Y, D, N, False)
     r = np.random.default_rng(seed).integers(N, size=(N, num_resamples))
     Z = norm.ppf(0.5 + conf_level / 2)
-    A_r, B_r = A[r], B[r]
-    y_r = np.r_[A_r, B_r]
+    y_r = np.r_[A[r], B[r]]
     range_r = np.ptp(y_r)
     var_r = np.var(y_r, axis=0)
     del y_r
     AB_cols = np.ascontiguousarray(AB.T)
+    A, B = np.ascontiguousarray(A), np.ascontiguousarray(B)
+    sum_s1, sum_st = np.empty(num_resamples), np.empty(num_resamples)
     S = {k: np.zeros(D) for k in ("S1", "S1_conf", "ST", "ST_conf")}
     for j in range(D):
         S["S1"][j] = sobol_analyze.first_order(A, AB[:, j], B)
@@ -163,14 +191,37 @@ def saltelli_indices(prob, Y, *, num_resamples, conf_level, seed) -> dict:
             warn(sobol_analyze.CONST_RESULT_MSG, stacklevel=2)
             s1 = st = np.zeros(var_r.shape, dtype=np.float64)
         else:
-            AB_r = AB_cols[j][r]
-            s1 = np.divide(np.mean(B_r * (AB_r - A_r), axis=0), var_r,
+            _bootstrap_sums(A, B, AB_cols[j], r, sum_s1, sum_st)
+            s1 = np.divide(sum_s1 / N, var_r,
                            out=np.zeros_like(var_r, dtype=np.float64), where=var_r > eps)
-            st = np.divide(0.5 * np.mean((A_r - AB_r) ** 2, axis=0), var_r,
+            st = np.divide(0.5 * (sum_st / N), var_r,
                            out=np.zeros_like(var_r, dtype=np.float64), where=var_r > eps)
         S["S1_conf"][j] = Z * s1.std(ddof=1) if range_r != 0.0 else 0.0
         S["ST_conf"][j] = Z * st.std(ddof=1) if range_r != 0.0 else 0.0
     return S
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _bootstrap_sums(A, B, AB_j, r, sum_s1, sum_st):
+    """Sums over the rows of SALib's resampled estimators, for each resample k:
+    ``sum_s1[k] = sum_i B[r[i, k]] (AB_j[r[i, k]] - A[r[i, k]])`` and ``sum_st[k] =
+    sum_i (A[r[i, k]] - AB_j[r[i, k]])^2``, added row by row in the order numpy's
+    ``sum(axis=0)`` of the (N, resamples) arrays takes (the first row, then each next),
+    so that divided by N they are SALib's ``np.mean(..., axis=0)`` bit for bit."""
+    N, R = r.shape
+    for k in range(R):
+        m = r[0, k]
+        a, ab = A[m], AB_j[m]
+        sum_s1[k] = B[m] * (ab - a)
+        d = a - ab
+        sum_st[k] = d * d
+    for i in range(1, N):
+        for k in range(R):
+            m = r[i, k]
+            a, ab = A[m], AB_j[m]
+            sum_s1[k] += B[m] * (ab - a)
+            d = a - ab
+            sum_st[k] += d * d
 
 
 def _outputs(specs, x, cond, model, outputs, batch):

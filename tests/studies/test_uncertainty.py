@@ -189,6 +189,20 @@ def test_sobol_indices_are_salib_s_bit_for_bit(d):
         assert np.any(got["ST_conf"] > 0)
 
 
+@pytest.mark.parametrize(("d", "n_base"), [(1, 8), (3, 64), (19, 256)])
+def test_saltelli_design_is_salib_s_bit_for_bit(d, n_base):
+    """saltelli_sample lays out SALib's Saltelli design without its row loop: same rows in
+    the same order, on bounds other than the unit interval too."""
+    from SALib.sample import sobol as sobol_sample
+
+    prob = {"num_vars": d, "names": [f"x{i}" for i in range(d)],
+            "bounds": [[-1.0 - i, 2.0 + 0.5 * i] for i in range(d)]}
+    ref = sobol_sample.sample(prob, n_base, calc_second_order=False, seed=5)
+    got = sa.saltelli_sample(prob, n_base, seed=5)
+    assert got.shape == (n_base * (d + 2), d)
+    np.testing.assert_array_equal(got, ref)
+
+
 def test_sobol_on_model_finds_inert_input(specs):
     """mu enters only through pedal_load='propulsive'; with it fixed tangential, ST(mu) ~ 0."""
     res = sa.sobol(specs, small_conditions(), model="consistent", n_base=64, seed=2,
