@@ -98,36 +98,90 @@ def separation_direction(X: np.ndarray, y: np.ndarray) -> np.ndarray | None:
     return res.x
 
 
-def _fisher_information(theta: np.ndarray, X: np.ndarray, n_cat: int,
-                        weight: np.ndarray | None = None) -> tuple:
-    """Category probabilities and expected Fisher information of the cumulative logit.
+class _CumulativeLogit:
+    """Firth-penalised log-likelihood of the cumulative logit on grouped responses.
 
-    ``theta`` is (thresholds, slopes); ``X`` (n, p) rows of covariates, each counted
-    ``weight`` times (default once). Returns ``pi`` (n, K) and I = sum_i w_i sum_c
-    G_ic G_ic^T / pi_ic, with G_ic the gradient of pi_ic with respect to ``theta``.
+    Parameters
+    ----------
+    patterns : ndarray, shape (m, p)
+        Distinct covariate rows x_i.
+    counts : ndarray, shape (m, K)
+        Responses n_ic of each category c (columns) at each pattern (rows).
+
+    Notes
+    -----
+    theta = (c_1 < ... < c_{K-1}, b); F_ik = expit(c_k - x_i b) with F_i0 = 0, F_iK = 1;
+    pi_ic = F_ic - F_i,c-1. With a_ik the gradient of c_k - x_i b (the unit vector of c_k,
+    then -x_i): dF_ik = f_ik a_ik and d2F_ik = f'_ik a_ik a_ik^T, where f = F (1 - F) and
+    f' = f (1 - 2 F). So G_ic = d pi_ic = f_ic a_ic - f_i,c-1 a_i,c-1 and
+    dG_ic = f'_ic a_ic a_ic^T - f'_i,c-1 a_i,c-1 a_i,c-1^T, which give the gradient of
+    log det I and the observed information in closed form.
     """
-    c, b = theta[:n_cat - 1], theta[n_cat - 1:]
-    F = expit(c[None, :] - (X @ b)[:, None])
-    F = np.concatenate([np.zeros((len(X), 1)), F, np.ones((len(X), 1))], axis=1)
-    f = F * (1 - F)  # logistic density at each cut; 0 at the two ends
-    pi = np.diff(F, axis=1)
-    K = n_cat
-    eye = np.eye(K + 1)[:, 1:K]  # d F_k / d c_m = f_k [k == m], cut k = 1..K-1
-    dF = np.concatenate([f[:, :, None] * eye[None], -f[:, :, None] * X[:, None, :]], axis=2)
-    G = np.diff(dF, axis=1)  # (n, K, P)
-    w = np.ones(len(X)) if weight is None else np.asarray(weight, float)
-    info = np.einsum("nkp,nkq->pq", G * (w[:, None] / np.maximum(pi, 1e-300))[..., None], G)
-    return pi, info
+
+    def __init__(self, patterns: np.ndarray, counts: np.ndarray):
+        m, p = patterns.shape
+        self.K = K = counts.shape[1]
+        self.P = P = K - 1 + p
+        self.patterns, self.counts = patterns, counts
+        self.n = counts.sum(axis=1)[:, None]
+        a = np.empty((m, K + 1, P))  # a_ik of each cut k = 0..K (the two ends have f = 0)
+        a[:, :, :K - 1] = np.eye(K + 1)[:, 1:K]
+        a[:, :, K - 1:] = -patterns[:, None, :]
+        self.a = a
+        self.cut_outer = (a[:, 1:K, :, None] * a[:, 1:K, None, :]).reshape(-1, P * P)
+
+    def terms(self, theta: np.ndarray) -> tuple:
+        """Penalised log-likelihood, modified score, expected and observed information.
+
+        Returns
+        -------
+        value : float
+            l(theta) + 0.5 log det I(theta), l = sum n_ic log pi_ic (pi floored at 1e-300);
+            -inf where I is not positive definite (then the other three are None).
+        score : ndarray, shape (P,)
+            Its gradient dl/dtheta + 0.5 tr(I^-1 dI/dtheta) (Firth 1993, Eq. 4).
+        info : ndarray, shape (P, P)
+            Expected Fisher information I = sum_i n_i sum_c G_ic G_ic^T / pi_ic.
+        observed : ndarray, shape (P, P)
+            Observed information of l: -d2l/dtheta2.
+        """
+        K, P, a = self.K, self.P, self.a
+        F = np.zeros((len(a), K + 1))
+        F[:, K] = 1.0
+        F[:, 1:K] = expit(theta[:K - 1] - (self.patterns @ theta[K - 1:])[:, None])
+        f = F * (1 - F)
+        fp = f * (1 - 2 * F)
+        pi = np.maximum(F[:, 1:] - F[:, :-1], 1e-300)
+        dF = f[:, :, None] * a
+        G = (dF[:, 1:] - dF[:, :-1]).reshape(-1, P)  # rows (i, c)
+        wp = (self.n / pi).reshape(-1)
+        info = (G * wp[:, None]).T @ G
+        lam, V = np.linalg.eigh(info)
+        if not lam[0] > 0:
+            return -np.inf, None, None, None
+        inv = (V / lam) @ V.T
+        value = float(np.sum(self.counts * np.log(pi)) + 0.5 * np.sum(np.log(lam)))
+        u = G @ inv  # I^-1 G_ic
+        q = np.sum(u * G, axis=1)
+        ua = np.sum(u.reshape(-1, K, P)[:, :, None, :] * a[:, None, 1:K, :], axis=-1)
+        # 0.5 tr(I^-1 dI/dtheta_r) = sum_ic n_i / pi_ic (u_ic . dG_ic[:, r] - q_ic G_icr / 2 pi_ic)
+        wp2 = wp.reshape(-1, K)
+        hi = wp2[:, :K - 1] * np.diagonal(ua[:, :K - 1], axis1=1, axis2=2)  # c = k
+        lo = wp2[:, 1:] * np.diagonal(ua[:, 1:], axis1=1, axis2=2)  # c = k + 1
+        r = self.counts.reshape(-1) / pi.reshape(-1)
+        score = (r - 0.5 * wp * q / pi.reshape(-1)) @ G
+        score += (fp[:, 1:K] * (hi - lo)).reshape(-1) @ a[:, 1:K].reshape(-1, P)
+        # -d2l = sum_ic n_ic (G G^T / pi^2 - dG_ic / pi)
+        observed = (G * (r / pi.reshape(-1))[:, None]).T @ G
+        observed -= ((fp[:, 1:K] * (r.reshape(-1, K)[:, :K - 1] - r.reshape(-1, K)[:, 1:]))
+                     .reshape(-1) @ self.cut_outer).reshape(P, P)
+        return value, score, info, observed
 
 
-def _unpack(z: np.ndarray, n_cat: int) -> np.ndarray:
-    """Thresholds from (first, log increments) and the slopes: unconstrained -> theta."""
-    c = z[0] + np.concatenate([[0.0], np.cumsum(np.exp(z[1:n_cat - 1]))])
-    return np.concatenate([c, z[n_cat - 1:]])
-
-
-def firth_cumulative_logit(X: np.ndarray, y: np.ndarray,
-                           start: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, bool]:
+def firth_cumulative_logit(X: np.ndarray, y: np.ndarray | None,
+                           start: np.ndarray | None = None, *,
+                           counts: np.ndarray | None = None,
+                           ) -> tuple[np.ndarray, np.ndarray, bool]:
     """Firth-penalised cumulative-logit (proportional-odds) fit.
 
     Maximises l(theta) + 0.5 log det I(theta) (Firth 1993; the Jeffreys-prior penalty),
@@ -140,44 +194,98 @@ def firth_cumulative_logit(X: np.ndarray, y: np.ndarray,
     ----------
     X : ndarray, shape (n, p)
         Design without intercept; columns must not be constant.
-    y : ndarray, shape (n,)
+    y : ndarray, shape (n,), or None
         Ordered responses; the categories are the distinct values present.
     start : ndarray, shape (p,), optional
         Starting slopes (default 0); the thresholds start at the empirical cumulative logits.
+    counts : ndarray, shape (n, K), optional
+        In place of ``y``: the responses of each category (columns, every one occurring)
+        at each row of ``X`` (distinct rows).
 
     Returns
     -------
     thresholds : ndarray, shape (K - 1,)
     slopes : ndarray, shape (p,)
     converged : bool
-        ``scipy.optimize.minimize`` (BFGS) reports success, or its gradient is below 1e-4.
+        The estimate is finite and the largest component of the penalised log-likelihood's
+        gradient in the coordinates (c_1, log threshold gaps, b) is at most
+        :data:`FIRTH_GTOL`.
+
+    Notes
+    -----
+    Quasi-Newton steps on the modified score (:class:`_CumulativeLogit`: gradient and
+    information in closed form) with the observed information of l (the penalty's
+    curvature left out), or Fisher scoring (the expected information) where the observed
+    one is not positive definite; each step is shortened
+    to at most :data:`FIRTH_MAX_STEP` in every parameter and then halved until the
+    thresholds stay ordered and the penalised log-likelihood does not fall. It
+    stops when the gradient is below 1e-10 or no step helps, after at most
+    :data:`FIRTH_MAXITER` steps.
     """
-    from scipy.optimize import minimize
-
     X = np.asarray(X, float)
-    cats, yi = np.unique(np.asarray(y), return_inverse=True)
-    K = cats.size
-    # Rows with equal covariates share their probabilities: fit on the distinct patterns.
-    patterns, pat = np.unique(X, axis=0, return_inverse=True)
-    counts = np.zeros((len(patterns), K))
-    np.add.at(counts, (pat.ravel(), yi.ravel()), 1.0)
-
-    def objective(z):
-        pi, info = _fisher_information(_unpack(z, K), patterns, K, counts.sum(axis=1))
-        sign, logdet = np.linalg.slogdet(info)
-        if sign <= 0:
-            return np.inf
-        return -(np.sum(counts * np.log(np.maximum(pi, 1e-300))) + 0.5 * logdet)
-
-    cum = np.cumsum(np.bincount(yi, minlength=K))[:-1] / len(yi)
+    if counts is None:
+        cats, yi = np.unique(np.asarray(y), return_inverse=True)
+        # Rows with equal covariates share their probabilities: fit on the distinct patterns.
+        X, pat = np.unique(X, axis=0, return_inverse=True)
+        counts = np.zeros((len(X), cats.size))
+        np.add.at(counts, (pat.ravel(), yi.ravel()), 1.0)
+    counts = np.asarray(counts, float)
+    K = counts.shape[1]
+    cum = np.cumsum(counts.sum(axis=0))[:-1] / counts.sum()
     c0 = np.log(cum / (1 - cum))
-    z0 = np.concatenate([[c0[0]], np.log(np.maximum(np.diff(c0), 1e-3)),
-                         np.zeros(X.shape[1]) if start is None else np.asarray(start, float)])
-    with np.errstate(invalid="ignore", over="ignore"):  # inf where the information is singular
-        res = minimize(objective, z0, method="BFGS", options={"gtol": 1e-6, "maxiter": 2000})
-    theta = _unpack(res.x, K)
-    ok = bool(res.success or np.max(np.abs(res.jac)) < 1e-4)
+    c0 = c0[0] + np.concatenate([[0.0], np.cumsum(np.maximum(np.diff(c0), 1e-3))])
+    theta = np.concatenate([c0, np.zeros(X.shape[1]) if start is None
+                            else np.asarray(start, float)])
+    with np.errstate(over="ignore", under="ignore", divide="ignore", invalid="ignore"):
+        theta, grad = _maximise(_CumulativeLogit(X, counts), theta)
+    if grad is None:
+        return theta[:K - 1], theta[K - 1:], False
+    # d theta / d (log gap j) is gap j for c_j+1 .. c_K-1: the gradient in (c_1, log gaps, b)
+    g_thr = np.cumsum(grad[:K - 1][::-1])[::-1]
+    g_z = np.concatenate([g_thr[:1], g_thr[1:] * np.diff(theta[:K - 1]), grad[K - 1:]])
+    ok = bool(np.all(np.isfinite(theta)) and np.max(np.abs(g_z)) <= FIRTH_GTOL)
     return theta[:K - 1], theta[K - 1:], ok
+
+
+#: Convergence of :func:`firth_cumulative_logit`: largest gradient component allowed.
+FIRTH_GTOL = 1e-6
+#: Most steps of :func:`firth_cumulative_logit`.
+FIRTH_MAXITER = 200
+#: Largest change of any parameter in one step of :func:`firth_cumulative_logit` (logits):
+#: a longer Newton step from far away tends to land where the information underflows.
+FIRTH_MAX_STEP = 5.0
+
+
+def _maximise(model: _CumulativeLogit, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+    """Maximise the penalised log-likelihood from ``theta``: (estimate, modified score).
+
+    The score is None where the information is singular at the start.
+    """
+    K = model.K
+    value, grad, info, observed = model.terms(theta)
+    if grad is None:
+        return theta, None
+    for _ in range(FIRTH_MAXITER):
+        if np.max(np.abs(grad)) <= 1e-10:
+            break
+        try:
+            np.linalg.cholesky(observed)  # raises unless positive definite
+            step = np.linalg.solve(observed, grad)  # Newton
+        except np.linalg.LinAlgError:
+            step = np.linalg.solve(info, grad)  # Fisher scoring
+        step *= min(1.0, FIRTH_MAX_STEP / np.max(np.abs(step)))
+        t = 1.0
+        for _ in range(40):
+            cand = theta + t * step
+            if np.all(np.diff(cand[:K - 1]) > 0):
+                v, g, i, o = model.terms(cand)
+                if g is not None and v >= value - 1e-12 * abs(value):
+                    break
+            t *= 0.5
+        else:
+            break  # no step keeps the thresholds ordered and the objective up
+        theta, value, grad, info, observed = cand, v, g, i, o
+    return theta, grad
 
 
 @dataclass(frozen=True)
@@ -243,14 +351,48 @@ def hessian_condition(model, params: np.ndarray) -> float:
     return float(ev.max() / ev.min()) if ev.min() > 0 else float("inf")
 
 
+def bootstrap_firth_estimates(responses: pd.DataFrame, *, n_boot: int = 999,
+                              seed: int = 0) -> np.ndarray:
+    """Firth slopes of each subject-bootstrap resample, shape (n_boot, n_terms).
+
+    The subjects are resampled with replacement (``np.random.default_rng(seed)``, one
+    ``choice`` of all subjects per resample); each resample is refitted by
+    :func:`firth_cumulative_logit` from the full sample's slopes. NaN where a term's column
+    is constant in the resample (e.g. no athlete drawn: not estimable there) and in every
+    term of a resample whose fit does not converge.
+    """
+    rng = np.random.default_rng(seed)
+    subjects = responses["subject"].unique()
+    est = np.full((n_boot, len(TERMS)), np.nan)
+    X0, y0 = design(responses).to_numpy(), responses["response"].to_numpy()
+    _, full, _ = firth_cumulative_logit(X0, y0)
+    # A resample's fit needs only its count of each response at each covariate pattern:
+    # the sum of the drawn subjects' counts.
+    patterns, pat = np.unique(X0, axis=0, return_inverse=True)
+    _, yi = np.unique(y0, return_inverse=True)
+    position = {s: i for i, s in enumerate(subjects)}
+    per_subject = np.zeros((subjects.size, len(patterns), yi.max() + 1))
+    np.add.at(per_subject, (responses["subject"].map(position).to_numpy(), pat.ravel(),
+                            yi.ravel()), 1.0)
+    for b in range(n_boot):
+        draw = [position[s] for s in rng.choice(subjects, subjects.size)]
+        counts = per_subject[draw].sum(axis=0)
+        rows, cats = counts.sum(axis=1) > 0, counts.sum(axis=0) > 0
+        X = patterns[rows]
+        keep = np.ptp(X, axis=0) > 0
+        _, slopes, ok = firth_cumulative_logit(X[:, keep], None, start=full[keep],
+                                               counts=counts[rows][:, cats])
+        if ok:
+            est[b, keep] = slopes
+    return est
+
+
 def bootstrap_firth(responses: pd.DataFrame, *, n_boot: int = 999, seed: int = 0,
                     conf_level: float = 0.95) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Subject-level bootstrap of the Firth odds ratios: percentile interval per term.
 
-    The subjects are resampled with replacement (``np.random.default_rng(seed)``); each
-    resample is refitted by :func:`firth_cumulative_logit`. A term whose column is constant
-    in a resample (e.g. no athlete drawn) is not estimable there and is left out of that
-    term's interval; so is a resample whose fit does not converge.
+    From the resamples of :func:`bootstrap_firth_estimates`; a term is left out of a
+    resample where it is not estimable there or the fit does not converge.
 
     Returns
     -------
@@ -259,20 +401,7 @@ def bootstrap_firth(responses: pd.DataFrame, *, n_boot: int = 999, seed: int = 0
     n_used : ndarray of int, shape (n_terms,)
         Resamples that gave the term an estimate.
     """
-    rng = np.random.default_rng(seed)
-    subjects = responses["subject"].unique()
-    by = {s: g for s, g in responses.groupby("subject")}
-    est = np.full((n_boot, len(TERMS)), np.nan)
-    X0 = design(responses).to_numpy()
-    _, full, _ = firth_cumulative_logit(X0, responses["response"].to_numpy())
-    for b in range(n_boot):
-        draw = pd.concat([by[s] for s in rng.choice(subjects, subjects.size)], ignore_index=True)
-        X = design(draw).to_numpy()
-        keep = np.ptp(X, axis=0) > 0
-        _, slopes, ok = firth_cumulative_logit(X[:, keep], draw["response"].to_numpy(),
-                                               start=full[keep])
-        if ok:
-            est[b, keep] = slopes
+    est = bootstrap_firth_estimates(responses, n_boot=n_boot, seed=seed)
     a = (1 - conf_level) / 2
     low = np.array([np.exp(np.quantile(c[~np.isnan(c)], a)) for c in est.T])
     high = np.array([np.exp(np.quantile(c[~np.isnan(c)], 1 - a)) for c in est.T])

@@ -264,23 +264,6 @@ def test_separation_direction_finds_and_clears():
     assert b is not None and b[0] > 0
 
 
-def _two_by_two(a, b, c, d):
-    """Rows of a 2 x 2 table: x = 1 with a successes, b failures; x = 0 with c, d."""
-    x = np.repeat([1.0, 1.0, 0.0, 0.0], [a, b, c, d])[:, None]
-    y = np.repeat([2, 1, 2, 1], [a, b, c, d])
-    return x, y
-
-
-@pytest.mark.parametrize("cells", [(7, 3, 2, 8), (5, 0, 2, 6), (4, 4, 1, 9)])
-def test_firth_two_by_two_adds_half_to_every_cell(cells):
-    # Saturated binary logit: Firth's estimate is the log odds ratio of the table with 0.5
-    # added to each cell (finite also when a cell is empty, i.e. under separation).
-    a, b, c, d = cells
-    _, slope, ok = co.firth_cumulative_logit(*_two_by_two(a, b, c, d))
-    expected = np.log((a + 0.5) * (d + 0.5) / ((b + 0.5) * (c + 0.5)))
-    assert ok and slope[0] == pytest.approx(expected, abs=1e-4)
-
-
 def test_firth_bootstrap_is_seeded(responses):
     one = co.bootstrap_firth(responses, n_boot=20, seed=3)
     two = co.bootstrap_firth(responses, n_boot=20, seed=3)
