@@ -30,6 +30,7 @@ import pandas as pd
 from scipy import stats as sps
 from statsmodels.stats.multitest import multipletests
 
+from cyclimb.evidence.stats_ordinal import signed_rank_exact
 from cyclimb.evidence.subject_data import (  # noqa: F401  (load_responses is public here too)
     JOINTS,
     SADDLE_PCT,
@@ -297,10 +298,12 @@ def pairwise_wilcoxon(responses: pd.DataFrame) -> PairwiseResult:
     -----
     Differences are a - b; zeros are dropped (``zero_method='wilcox'``). Without
     ties or zeros scipy's exact null is used; otherwise the exact conditional
-    null, enumerating all 2^n sign flips of the n differences (zeros included,
-    they do not move the statistic): ``scipy.stats.PermutationMethod(
-    n_resamples=2**n)`` (fewer resamples would make scipy sample at random). The ``method``
-    column says which. Holm's correction runs over all tests returned.
+    null of all 2^n sign flips of the n differences (zeros included, they do not move
+    the statistic), by dynamic programming on the doubled midranks
+    (:func:`~cyclimb.evidence.stats_ordinal.signed_rank_exact`; the same statistic and
+    p as ``scipy.stats.wilcoxon(d, method=scipy.stats.PermutationMethod(
+    n_resamples=2**n))``, which enumerates them). The ``method`` column says which.
+    Holm's correction runs over all tests returned.
     """
     rows = []
     for j in JOINTS:
@@ -316,9 +319,7 @@ def pairwise_wilcoxon(responses: pd.DataFrame) -> PairwiseResult:
                 stat, p = res.statistic, res.pvalue
                 how = "Wilcoxon signed-rank, exact null (no ties, no zeros)"
             else:
-                res = sps.wilcoxon(d, zero_method="wilcox",
-                                   method=sps.PermutationMethod(n_resamples=2 ** d.size))
-                stat, p = res.statistic, res.pvalue
+                stat, p = signed_rank_exact(d)
                 how = (f"Wilcoxon signed-rank, zeros dropped, exact conditional null over all "
                        f"2^{d.size} sign flips (ties/zeros present), two-sided")
             rows.append([j, a, b, m, np.median(d), stat, p, how])

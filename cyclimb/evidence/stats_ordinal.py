@@ -15,6 +15,7 @@ Glossary
 
 from __future__ import annotations
 
+import functools
 import itertools
 import warnings
 from dataclasses import dataclass
@@ -22,7 +23,6 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 import statsmodels.api as sm
-from scipy import stats as sps
 from scipy.special import expit
 from statsmodels.miscmodels.ordinal_model import OrderedModel
 
@@ -523,29 +523,70 @@ def signed_rank_exact_p(d: np.ndarray) -> float:
     all 2^m equally likely sign assignments, by dynamic programming on doubled
     midranks; p = P(|T+ - E T+| >= |t_obs - E T+|). Returns 1.0 if all d are 0.
     """
-    d = np.asarray(d, float)
-    d = d[d != 0]
-    if d.size == 0:
+    return _signed_rank_p(*_signed_rank_key(np.asarray(d, float).tolist()))
+
+
+def signed_rank_exact(d: np.ndarray) -> tuple[float, float]:
+    """Wilcoxon signed-rank statistic min(T+, T-) (midranks, zeros dropped) and the
+    two-sided exact conditional p of :func:`signed_rank_exact_p`.
+
+    The p equals that of the full enumeration of the 2^n sign flips of all n differences
+    (zeros included; each non-zero sign pattern occurs 2^zeros times), and both are
+    multiples of 2^-n, so it is the same float.
+    """
+    a, t = _signed_rank_key(np.asarray(d, float).tolist())
+    return min(t, sum(a) - t) / 2, _signed_rank_p(a, t)
+
+
+def _signed_rank_key(d: list) -> tuple[tuple[int, ...], int]:
+    """Doubled midranks of the non-zero |d| (ascending) and the doubled T+ of ``d``.
+
+    A tie group at sorted positions s+1..s+c has midrank s + (c + 1) / 2.
+    """
+    nz = sorted((v for v in d if v != 0), key=abs)
+    a, t, s = [], 0, 0
+    while s < len(nz):
+        c = 1
+        while s + c < len(nz) and abs(nz[s + c]) == abs(nz[s]):
+            c += 1
+        a += [2 * s + c + 1] * c
+        t += (2 * s + c + 1) * sum(v > 0 for v in nz[s:s + c])
+        s += c
+    return tuple(a), t
+
+
+@functools.lru_cache(maxsize=65536)
+def _signed_rank_p(a: tuple[int, ...], t: int) -> float:
+    """p of :func:`signed_rank_exact_p` for doubled midranks ``a`` and doubled T+ ``t``."""
+    if not a:
         return 1.0
-    a = np.rint(2 * sps.rankdata(np.abs(d))).astype(int)  # midranks are multiples of 1/2
-    counts = np.zeros(a.sum() + 1)
+    counts = _signed_rank_null(a)
+    dev = np.abs(np.arange(counts.size) - sum(a) / 2)
+    return float(counts[dev >= abs(t - sum(a) / 2) - 1e-9].sum() / counts.sum())
+
+
+@functools.lru_cache(maxsize=4096)
+def _signed_rank_null(a: tuple[int, ...]) -> np.ndarray:
+    """Number of the 2^m sign assignments giving each doubled T+ = 0..sum(a), for the
+    doubled midranks ``a`` (read-only)."""
+    counts = np.zeros(sum(a) + 1)
     counts[0] = 1.0
     for ai in a:
         counts[ai:] += counts[:-ai].copy()
-    t = a[d > 0].sum()
-    dev = np.abs(np.arange(counts.size) - a.sum() / 2)
-    return float(counts[dev >= abs(t - a.sum() / 2) - 1e-9].sum() / counts.sum())
+    counts.flags.writeable = False
+    return counts
 
 
 def _exact_p_rows(d: np.ndarray) -> np.ndarray:
     """`signed_rank_exact_p` of each row of ``d``, shape (rows,).
 
-    p does not depend on the order of a row's values, and simulated integer ratings repeat
-    the same sorted rows many times (2,000 datasets per sample size), so each distinct
-    sorted row is evaluated once.
+    p depends only on the doubled midranks of a row's non-zero |d| and its T+, and
+    simulated integer ratings repeat them many times (2,000 datasets per sample size), so
+    each distinct sorted row is ranked once and each (midranks, T+) evaluated once.
     """
     uniq, inverse = np.unique(np.sort(d, axis=1), axis=0, return_inverse=True)
-    return np.array([signed_rank_exact_p(row) for row in uniq])[inverse.ravel()]
+    return np.array([_signed_rank_p(*_signed_rank_key(row))
+                     for row in uniq.tolist()])[inverse.ravel()]
 
 
 @dataclass(frozen=True)

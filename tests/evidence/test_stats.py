@@ -188,6 +188,18 @@ def test_signed_rank_exact_p_matches_scipy(d):
     assert co.signed_rank_exact_p(d) == pytest.approx(ref, abs=1e-12)
 
 
+@pytest.mark.parametrize("seed", range(6))
+def test_signed_rank_exact_is_scipys_full_enumeration_to_the_bit(seed):
+    # pairwise_wilcoxon writes these in place of scipy's enumeration of the 2^n sign flips
+    # (integer differences with ties and zeros; the statistic is min(T+, T-))
+    rng = np.random.default_rng(seed)
+    d = rng.integers(-3, 4, size=int(rng.integers(4, 11))).astype(float)
+    d[0] = 1.0  # at least one non-zero difference
+    ref = sps.wilcoxon(d, zero_method="wilcox",
+                       method=sps.PermutationMethod(n_resamples=2 ** d.size))
+    assert co.signed_rank_exact(d) == (float(ref.statistic), float(ref.pvalue))
+
+
 def test_signed_rank_all_positive_is_floor():
     # all 6 differences positive: p = 2 / 2**6 whatever the ties
     assert co.signed_rank_exact_p(np.array([1, 1, 2, 1, 2, 1])) == pytest.approx(2 / 64, abs=1e-15)
