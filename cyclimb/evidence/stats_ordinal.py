@@ -22,9 +22,10 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-import statsmodels.api as sm
 from scipy.special import expit
+from statsmodels.discrete.discrete_model import Logit
 from statsmodels.miscmodels.ordinal_model import OrderedModel
+from statsmodels.tools.tools import add_constant
 
 from cyclimb.evidence.subject_data import SADDLE_PCT
 from cyclimb.evidence.tidy import TidyResult
@@ -127,7 +128,7 @@ class _CumulativeLogit:
         a = np.empty((m, K + 1, P))  # a_ik of each cut k = 0..K (the two ends have f = 0)
         a[:, :, :K - 1] = np.eye(K + 1)[:, 1:K]
         a[:, :, K - 1:] = -patterns[:, None, :]
-        self.a = a
+        self.a, self.cut = a, a[:, 1:K]  # the interior cuts' a_ik
         self.cut_outer = (a[:, 1:K, :, None] * a[:, 1:K, None, :]).reshape(-1, P * P)
 
     def terms(self, theta: np.ndarray) -> tuple:
@@ -160,21 +161,24 @@ class _CumulativeLogit:
         if not lam[0] > 0:
             return -np.inf, None, None, None
         inv = (V / lam) @ V.T
-        value = float(np.sum(self.counts * np.log(pi)) + 0.5 * np.sum(np.log(lam)))
+        value = float((self.counts * np.log(pi)).sum() + 0.5 * np.log(lam).sum())
         u = G @ inv  # I^-1 G_ic
-        q = np.sum(u * G, axis=1)
-        ua = np.sum(u.reshape(-1, K, P)[:, :, None, :] * a[:, None, 1:K, :], axis=-1)
-        # 0.5 tr(I^-1 dI/dtheta_r) = sum_ic n_i / pi_ic (u_ic . dG_ic[:, r] - q_ic G_icr / 2 pi_ic)
-        wp2 = wp.reshape(-1, K)
-        hi = wp2[:, :K - 1] * np.diagonal(ua[:, :K - 1], axis1=1, axis2=2)  # c = k
-        lo = wp2[:, 1:] * np.diagonal(ua[:, 1:], axis1=1, axis2=2)  # c = k + 1
-        r = self.counts.reshape(-1) / pi.reshape(-1)
-        score = (r - 0.5 * wp * q / pi.reshape(-1)) @ G
-        score += (fp[:, 1:K] * (hi - lo)).reshape(-1) @ a[:, 1:K].reshape(-1, P)
+        q = (u * G).sum(axis=1)
+        # 0.5 tr(I^-1 dI/dtheta) = sum_ic n_i / pi_ic (u_ic . dG_ic - q_ic G_ic / 2 pi_ic),
+        # u_ic . dG_ic = f'_c (u_ic . a_c) a_c - f'_c-1 (u_ic . a_c-1) a_c-1: at cut k the
+        # categories c = k (below) and c = k + 1 (above)
+        u3, wp2, cut = u.reshape(-1, K, P), wp.reshape(-1, K), self.cut
+        below = wp2[:, :K - 1] * (u3[:, :K - 1] * cut).sum(axis=2)
+        above = wp2[:, 1:] * (u3[:, 1:] * cut).sum(axis=2)
+        pi1 = pi.reshape(-1)
+        r = self.counts.reshape(-1) / pi1
+        score = (r - 0.5 * wp * q / pi1) @ G
+        score += (fp[:, 1:K] * (below - above)).reshape(-1) @ cut.reshape(-1, P)
         # -d2l = sum_ic n_ic (G G^T / pi^2 - dG_ic / pi)
-        observed = (G * (r / pi.reshape(-1))[:, None]).T @ G
-        observed -= ((fp[:, 1:K] * (r.reshape(-1, K)[:, :K - 1] - r.reshape(-1, K)[:, 1:]))
-                     .reshape(-1) @ self.cut_outer).reshape(P, P)
+        r2 = r.reshape(-1, K)
+        observed = (G * (r / pi1)[:, None]).T @ G
+        observed -= ((fp[:, 1:K] * (r2[:, :K - 1] - r2[:, 1:])).reshape(-1)
+                     @ self.cut_outer).reshape(P, P)
         return value, score, info, observed
 
 
@@ -483,13 +487,13 @@ def check_proportional_odds(responses: pd.DataFrame, fit: OrdinalFit) -> POCheck
 
     Notes
     -----
-    ``statsmodels.api.Logit`` of 1[response > j] on a constant plus ``TERMS``,
+    statsmodels' ``Logit`` of 1[response > j] on a constant plus ``TERMS``,
     j = 1..4, each checked for separation by :func:`separation_direction`. Coefficients
     only: no p-value is computed from these fits. A formal Brant-type test is not
     attempted: it needs the binary fits, which separate here. If no cut-point fit is
     usable, the verdict says that proportional odds cannot be checked with these data.
     """
-    X = sm.add_constant(design(responses))
+    X = add_constant(design(responses))
     rows, n_ok = [], 0
     for j in range(1, int(responses["response"].max())):
         yb = (responses["response"] > j).astype(float)
@@ -497,7 +501,7 @@ def check_proportional_odds(responses: pd.DataFrame, fit: OrdinalFit) -> POCheck
             warnings.simplefilter("always")
             err: tuple[str, ...] = ()
             try:
-                r = sm.Logit(yb, X).fit(disp=False, maxiter=200)
+                r = Logit(yb, X).fit(disp=False, maxiter=200)
                 b, s, conv = r.params.to_numpy()[1:], r.bse.to_numpy()[1:], r.mle_retvals[
                     "converged"]
             except Exception as exc:  # statsmodels raises on exact separation in some versions
