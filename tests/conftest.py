@@ -1,6 +1,8 @@
 """Shared fixtures: the Table 4.1 rider and bicycle, and a linkage builder; the cost
 markers of the tests that run snakemake in a project copy."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -51,7 +53,36 @@ def pytest_terminal_summary(terminalreporter):
 
 #: Fixtures that hand a test a copy of the project to run snakemake in
 #: (tests/workflow/conftest.py, test_battery.py, test_data_inputs.py, test_pipeline.py).
-SNAKEMAKE_FIXTURES = frozenset({"workdir", "project", "built"})
+SNAKEMAKE_FIXTURES = frozenset({"workdir", "project", "built", "built_again"})
+
+#: The clean runs of the reduced pipeline, each a session fixture of that name in
+#: tests/workflow/test_pipeline.py: (folder, snakemake arguments).
+PIPELINE_TESTS = Path(__file__).parent / "workflow" / "test_pipeline.py"
+CLEAN_RUNS = {
+    "built": ("pipeline_a", ("all", "-j2", "--configfile", "config/ci.yaml")),
+    "built_again": ("pipeline_b", ("all", "-j2", "--configfile", "config/ci.yaml")),
+}
+
+
+@pytest.fixture(scope="session", autouse=True)
+def clean_runs(request, tmp_path_factory):
+    """Start, as the session starts, each clean pipeline run that a selected test needs, in
+    the background: the runs take minutes and mostly wait on job start-ups, so the other
+    tests run beside them instead of after them. The fixtures of test_pipeline.py wait for
+    their run (its exit status, and its log on failure, are checked there)."""
+    from tests.workflow.conftest import CleanRun
+
+    needed = {name for item in request.session.items if item.path == PIPELINE_TESTS
+              for name in getattr(item, "fixturenames", ()) if name in CLEAN_RUNS}
+    runs = {}
+    try:
+        for name in sorted(needed):
+            folder, args = CLEAN_RUNS[name]
+            runs[name] = CleanRun(tmp_path_factory.mktemp(folder) / "main", *args)
+        yield runs
+    finally:
+        for run in runs.values():
+            run.stop()
 
 
 def pytest_collection_modifyitems(items):

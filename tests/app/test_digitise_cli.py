@@ -98,6 +98,7 @@ def test_help_states_units_and_defaults():
         assert text in colour_help
 
 
+@pytest.mark.subprocess
 def test_installed_script_runs_digitise(figure, tmp_path):
     script = Path(sys.executable).parent / "cyclimb"
     if not script.exists():

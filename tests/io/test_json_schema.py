@@ -3,6 +3,8 @@
 import subprocess
 import sys
 
+import pytest
+
 SCRIPT = """
 import importlib.util, sys, time
 from cyclimb.io import json_schema
@@ -15,6 +17,7 @@ print("ok")
 """
 
 
+@pytest.mark.subprocess
 def test_validator_validates_and_rfc3987_stays_importable():
     # a fresh interpreter: in this one jsonschema may have been imported already
     out = subprocess.run([sys.executable, "-c", SCRIPT], capture_output=True, text=True,

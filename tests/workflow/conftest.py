@@ -8,6 +8,7 @@ development machine and in CI, ``<repo>/../shared/data/external``.
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -15,6 +16,8 @@ from pathlib import Path
 import pytest
 
 from cyclimb import io
+
+from . import forked
 
 REPO = io.REPO_DIR
 BIN = Path(sys.executable).parent
@@ -36,8 +39,9 @@ def snakemake_env(**extra):
 
 
 def snakemake(*args, cwd, check=True, env=None):
-    proc = subprocess.run([str(BIN / "snakemake"), *args], cwd=cwd, env=env or snakemake_env(),
-                          capture_output=True, text=True)
+    """``snakemake ARGS`` in ``cwd``: its command line run as a new process would run it, in a
+    child forked from one process that has imported Snakemake (tests/workflow/forked.py)."""
+    proc = forked.run(args, cwd=cwd, env=env or snakemake_env())
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {' '.join(args)} failed:\n{proc.stdout}\n{proc.stderr}")
     return proc
@@ -72,3 +76,31 @@ def tracked_copy(dest: Path) -> Path:
 def workdir(tmp_path_factory):
     """One copy of the tracked files for the dry-run tests of a session."""
     return tracked_copy(tmp_path_factory.mktemp("dry") / "main")
+
+
+class CleanRun:
+    """``snakemake ARGS`` in a fresh copy of the tracked files at ``dest``, started in the
+    background at once (a child process with its own session, output in
+    ``dest/../snakemake.log``); :meth:`wait` returns the copy when it has succeeded."""
+
+    def __init__(self, dest: Path, *args: str):
+        self.args = args
+        self.root = tracked_copy(dest)
+        self.log = dest.parent / "snakemake.log"
+        with open(self.log, "wb") as log:
+            self.proc = subprocess.Popen([str(BIN / "snakemake"), *args], cwd=self.root,
+                                         env=snakemake_env(), stdout=log,
+                                         stderr=subprocess.STDOUT, start_new_session=True)
+
+    def wait(self) -> Path:
+        if self.proc.wait() != 0:
+            text = self.log.read_text(errors="replace")
+            raise AssertionError(f"snakemake {' '.join(self.args)} failed (exit status "
+                                 f"{self.proc.returncode}; {self.log}):\n{text[-20000:]}")
+        return self.root
+
+    def stop(self) -> None:
+        """End the run and its jobs if it is still going (the session ended before it)."""
+        if self.proc.poll() is None:
+            os.killpg(self.proc.pid, signal.SIGTERM)
+            self.proc.wait()

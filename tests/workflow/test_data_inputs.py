@@ -102,6 +102,7 @@ def _inputs(text: str) -> list[tuple[str, list[str]]]:
     return [(rule, line.split(", ")) for rule, line in found]
 
 
+@pytest.mark.subprocess
 def test_declared_readers_are_exactly_the_readers(tmp_path):
     root = tracked_copy(tmp_path / "main")
     proc = snakemake("-n", "--forceall", *CONFIG, cwd=root)

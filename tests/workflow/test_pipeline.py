@@ -2,14 +2,15 @@
 end-to-end run (one per session, shared) that builds every stage and reruns only what a
 config change touches; the slow tier (CI) runs it a second time in another folder and
 checks that the tables, figures, executed notebooks and the report's HTML and PDF are
-byte-identical."""
+byte-identical. Both clean runs start in the background as the session starts
+(``clean_runs`` in tests/conftest.py); their fixtures here wait for them."""
 
 import filecmp
 from pathlib import Path
 
 import pytest
 
-from .conftest import job_counts, snakemake, tracked_copy
+from .conftest import job_counts, snakemake
 
 TARGETS = ["all"]  # everything, report included, on the reduced config
 
@@ -56,12 +57,16 @@ def _outputs(root: Path):
 
 
 @pytest.fixture(scope="session")
-def built(tmp_path_factory):
+def built(clean_runs):
     """One clean run of the reduced pipeline (every rule, notebook and the report on
     config/ci.yaml) in a copy of the tracked files, shared by the tests below."""
-    root = tracked_copy(tmp_path_factory.mktemp("pipeline_a") / "main")
-    snakemake(*TARGETS, "-j2", "--configfile", "config/ci.yaml", cwd=root)
-    return root
+    return clean_runs["built"].wait()
+
+
+@pytest.fixture(scope="session")
+def built_again(clean_runs):
+    """The same clean run from the same sources in another folder (the slow tier)."""
+    return clean_runs["built_again"].wait()
 
 
 @pytest.mark.pipeline
@@ -94,11 +99,10 @@ def test_config_change_reruns_what_it_touches_and_the_report(built):
 
 @pytest.mark.pipeline
 @pytest.mark.slow
-def test_second_clean_run_in_another_folder_is_byte_identical(built, tmp_path):
+def test_second_clean_run_in_another_folder_is_byte_identical(built, built_again):
     """CI (make test PYTEST_ARGS=) runs the pipeline a second time, from the same sources in
     a different folder, and every reproduced output must match byte for byte."""
-    other = tracked_copy(tmp_path / "b" / "main")
-    snakemake(*TARGETS, "-j2", "--configfile", "config/ci.yaml", cwd=other)
+    other = built_again
     files = _outputs(built)
     assert files == _outputs(other)
     different = [str(f) for f in files if not filecmp.cmp(built / f, other / f, shallow=False)]
