@@ -91,6 +91,16 @@ def test_each_notebook_checks_its_parameters_first(path):
                         f"here, named in one line"]
 
 
+@pytest.fixture(scope="module")
+def chapter4_ipynb(tmp_path_factory):
+    """chapter4.py as the notebook the pipeline runs (the notebook_source step), made once
+    for the papermill tests below (each only reads it)."""
+    nb = tmp_path_factory.mktemp("source") / "chapter4.ipynb"
+    subprocess.run([sys.executable, "-m", "cyclimb.app.notebook_engine", "source",
+                    str(ROOT / "notebooks" / "chapter4.py"), str(nb)], check=True, cwd=ROOT)
+    return nb
+
+
 @pytest.mark.slow
 @pytest.mark.subprocess
 @pytest.mark.parametrize("argv,words", [
@@ -98,10 +108,9 @@ def test_each_notebook_checks_its_parameters_first(path):
     (["-p", "model", "nonsense"], "parameter model='nonsense': choose one of printed"),
     (["-p", "saddle_pct", "-5"], "parameter saddle_pct=-5: a number in (0, 200] %"),
 ])
-def test_papermill_with_a_bad_parameter_ends_with_one_line(tmp_path, argv, words):
-    nb = tmp_path / "chapter4.ipynb"
-    subprocess.run([sys.executable, "-m", "cyclimb.app.notebook_engine", "source",
-                    str(ROOT / "notebooks" / "chapter4.py"), str(nb)], check=True, cwd=ROOT)
+def test_papermill_with_a_bad_parameter_ends_with_one_line(chapter4_ipynb, tmp_path, argv,
+                                                           words):
+    nb = chapter4_ipynb
     proc = subprocess.run(
         [sys.executable, "-m", "cyclimb.app.notebook_engine", "run", str(nb),
          str(tmp_path / "out.ipynb"), "-k", "cyclimb", "--engine", "cyclimb", "--cwd",
@@ -116,14 +125,12 @@ def test_papermill_with_a_bad_parameter_ends_with_one_line(tmp_path, argv, words
 
 @pytest.mark.slow
 @pytest.mark.subprocess
-def test_plain_papermill_with_a_bad_parameter_prints_one_line(tmp_path):
+def test_plain_papermill_with_a_bad_parameter_prints_one_line(chapter4_ipynb, tmp_path):
     """papermill's command line does not catch PapermillExecutionError; the engine module
     it loads at start-up shows a bad parameter as one line (papermill_shows_one_line), and
     the executed notebook's error is that line, with no traceback of the notebook's code
     (``NotebookParameterError._render_traceback_``)."""
-    nb = tmp_path / "chapter4.ipynb"
-    subprocess.run([sys.executable, "-m", "cyclimb.app.notebook_engine", "source",
-                    str(ROOT / "notebooks" / "chapter4.py"), str(nb)], check=True, cwd=ROOT)
+    nb = chapter4_ipynb
     out = tmp_path / "out.ipynb"
     proc = subprocess.run(
         [str(Path(sys.executable).parent / "papermill"), str(nb), str(out), "-k", "cyclimb",

@@ -122,17 +122,25 @@ def test_kendalls_w_perfect_agreement():
 
 
 def _friedman_p_by_enumeration(x):
-    """P(Q >= Q_obs) over every within-block permutation, by brute force (small n only)."""
+    """P(Q >= Q_obs) over every within-block permutation, by brute force (small n only):
+    scipy's Q of each distinct arrangement, weighted by how many of the k! permutations of
+    each block give it (tied values make some permutations the same arrangement)."""
+    import collections
     import itertools
+    import math
 
     q_obs, _ = sps.friedmanchisquare(*x.T)
-    qs = []
-    for perms in itertools.product(*(list(itertools.permutations(r)) for r in x)):
-        y = np.array(perms, float)
+    blocks = [collections.Counter(itertools.permutations(r)).items() for r in x]
+    hits = total = 0
+    for combo in itertools.product(*blocks):
+        y = np.array([perm for perm, _ in combo], float)
+        weight = math.prod(count for _, count in combo)
         with np.errstate(all="ignore"):
-            qs.append(sps.friedmanchisquare(*y.T)[0])
-    qs = np.array(qs)
-    return np.mean(qs >= q_obs * (1 - 1e-9))
+            q = sps.friedmanchisquare(*y.T)[0]
+        total += weight
+        hits += weight * bool(q >= q_obs * (1 - 1e-9))
+    assert total == math.factorial(x.shape[1]) ** x.shape[0]  # every permutation counted
+    return hits / total
 
 
 @pytest.mark.parametrize("x", [
