@@ -1,0 +1,98 @@
+"""The test suite's default tier (``make test``: ``pytest -m "not slow"``) in a fresh clone,
+before and after.
+
+``python benchmarks/bench_tests.py [--baseline cdc3cb0] [--pytest-args '-m "not slow"']``
+
+Each version is a fresh ``git clone`` of this repository checked out at ``--baseline`` and at
+``HEAD`` (no pipeline outputs, no caches), beside a link to ``../shared`` when there is one;
+its tests run with this environment's pytest, with the clone's ``cyclimb`` first on
+``PYTHONPATH`` (the tests' snakemake runs import the clone's package too) and this
+environment's tools first on ``PATH``, as ``make test`` runs them once ``.venv`` exists
+(building ``.venv`` is measured by the set-up rows of ``benchmarks/README.md``). Prints
+JSON: wall time, CPU time of pytest and every process it waited for (user + sys, the
+pipeline's jobs included), the pytest summary line, the load average before and after, and
+before/after ratios. On a shared machine, say what else was running.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+BIN = Path(sys.executable).parent
+
+
+def clone(ref: str, dest: Path) -> Path:
+    subprocess.run(["git", "clone", "-q", "--no-checkout", str(REPO), str(dest)], check=True)
+    subprocess.run(["git", "-C", str(dest), "checkout", "-q", ref], check=True)
+    shared = (REPO.parent / "shared").resolve()
+    if shared.exists():
+        (dest.parent / "shared").symlink_to(shared)
+    return dest
+
+
+def run_tests(root: Path, pytest_args: list[str]) -> dict:
+    env = dict(os.environ, PYTHONPATH=str(root), PATH=f"{BIN}{os.pathsep}{os.environ['PATH']}")
+    env.pop("CYCLIMB_DATA", None)
+    env.pop("CYCLIMB_CACHE", None)
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    load = os.getloadavg()
+    t0 = time.perf_counter()
+    proc = subprocess.run([str(BIN / "pytest"), "-p", "no:cacheprovider", *pytest_args],
+                          cwd=root, env=env, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    lines = [ln for ln in proc.stdout.splitlines() if ln.strip()]
+    return {"wall_s": wall,
+            "cpu_s": (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime),
+            "exit_status": proc.returncode, "summary": lines[-1] if lines else "",
+            "load_average_start": load, "load_average_end": os.getloadavg()}
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--baseline", default="cdc3cb0",
+                   help="git ref of the code before (default: cdc3cb0, the start of issue 26)")
+    p.add_argument("--no-baseline", action="store_true", help="time this checkout only")
+    p.add_argument("--pytest-args", default='-m "not slow"',
+                   help="pytest's arguments (default: make test's, -m \"not slow\")")
+    a = p.parse_args(argv)
+    pytest_args = shlex.split(a.pytest_args)
+    tmp = Path(tempfile.mkdtemp(prefix="cyclimb-bench-tests-"))
+    result = {"pytest_args": pytest_args, "load_average_start": os.getloadavg()}
+    try:
+        versions = {"after": "HEAD"} if a.no_baseline else {"before": a.baseline,
+                                                            "after": "HEAD"}
+        for name, ref in versions.items():
+            root = clone(ref, tmp / name / "main")
+            result[name] = run_tests(root, pytest_args)
+            print(json.dumps({name: result[name]}), file=sys.stderr, flush=True)
+        rows = {}
+        for key, label in (("wall_s", "make test wall"), ("cpu_s", "make test CPU")):
+            rows[label] = {"after": result["after"][key], "unit": "s"}
+            if "before" in result:
+                rows[label]["before"] = result["before"][key]
+        result["rows"] = rows
+        if "before" in result:
+            result["ratios"] = {k: result["before"][k] / result["after"][k]
+                                for k in ("wall_s", "cpu_s")}
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    result["load_average_end"] = os.getloadavg()
+    json.dump(result, sys.stdout, indent=1)
+    print()
+
+
+if __name__ == "__main__":
+    main()
