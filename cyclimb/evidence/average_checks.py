@@ -15,6 +15,7 @@ from cyclimb.evidence.claim_tables import (
     as_list,
     conditions,
     label,
+    memo,
     reach_limits,
     rows_at,
 )
@@ -34,11 +35,15 @@ def _averages(t, cond, joint):
     return rows, rows[f"{joint}_mean_abs_Nm"].to_numpy(float)
 
 
+def _reachable(rows) -> bool:
+    return bool(rows["reachable"].astype(bool).all())
+
+
 def _curve(t, cond, joint, x):
     rows, y = _averages(t, cond, joint)
     if rows is None:
         return None, y
-    if not rows["reachable"].astype(bool).all():
+    if not memo(t, "reachable", rows, _reachable):
         return None, "unreachable"
     order = np.argsort(rows[x].to_numpy(float))
     return rows[x].to_numpy(float)[order], y[order]

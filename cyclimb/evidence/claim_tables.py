@@ -119,9 +119,9 @@ def rows_at(t, df, cond):
     if hit is None or hit[0] is not df:  # the table itself is kept, so its id is not reused
         m = np.ones(len(df), bool)
         for k, v in cond.items():
-            m &= np.isclose(df[k].to_numpy(float), v)
+            m &= _matching(t, df, k, v)
         if "friction_coeff" in df:
-            m &= df["friction_coeff"].to_numpy(float) == 0.0
+            m &= _matching(t, df, "friction_coeff", 0.0, exact=True)
         rows = df[m]
         pairs = set()
         if "saddle_computed_pct" in rows and len(rows):
@@ -131,6 +131,27 @@ def rows_at(t, df, cond):
             pairs = set(zip(thesis[off].tolist(), computed[off].tolist(), strict=True))
         hit = t.row_memo[key] = (df, rows, frozenset(pairs))
     t.substituted.update(hit[2])
+    return hit[1]
+
+
+def _matching(t, df, column, value, *, exact=False):
+    """Rows of ``df`` whose ``column`` is ``np.isclose`` to ``value`` (``exact``: equal),
+    as a boolean mask kept in ``t.row_memo`` (a few dozen per table)."""
+    key = (id(df), "matching", column, float(value), exact)
+    hit = t.row_memo.get(key)
+    if hit is None or hit[0] is not df:
+        x = df[column].to_numpy(float)
+        hit = t.row_memo[key] = (df, x == value if exact else np.isclose(x, value))
+    return hit[1]
+
+
+def memo(t, name, rows, make):
+    """``make(rows)`` for rows :func:`rows_at` returned, kept in ``t.row_memo`` (the rows
+    are kept, so their id is not reused): a sorted copy, a reachability test."""
+    key = (id(rows), name)
+    hit = t.row_memo.get(key)
+    if hit is None or hit[0] is not rows:
+        hit = t.row_memo[key] = (rows, make(rows))
     return hit[1]
 
 

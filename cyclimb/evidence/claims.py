@@ -296,7 +296,9 @@ def load_tables(sweeps_dir, models, *, responses: pd.DataFrame | None = None) ->
                 for key, name in (("profiles", "profiles"), ("averages", "averages"),
                                   ("scan", "saddle_scan")):
                     pick[key] = pd.read_csv(d / m / f"{name}.csv")
-            out[(m, label)] = Tables(m, pick["profiles"], pick["averages"],
+            # copies hold one block per dtype (read_csv gives one per column): the
+            # checks select thousands of row sets, each a take over every block
+            out[(m, label)] = Tables(m, pick["profiles"].copy(), pick["averages"].copy(),
                                      saddle_scan=pick["scan"], **shared)
     return out
 

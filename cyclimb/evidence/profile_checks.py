@@ -17,13 +17,17 @@ from cyclimb.evidence.claim_tables import (
     column,
     conditions,
     label,
+    memo,
     rows_at,
 )
 
 
 def _profile(t, cond):
     """(angles, rows) of one condition, or (None, reason)."""
-    rows = rows_at(t, t.profiles, cond)
+    return memo(t, "profile", rows_at(t, t.profiles, cond), _sorted_profile)
+
+
+def _sorted_profile(rows):
     if rows.empty:
         return None, "not in the sweep table"
     if not rows["reachable"].astype(bool).all():

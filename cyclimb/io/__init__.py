@@ -16,25 +16,8 @@ Modules
 May import: the standard library, numpy, pandas and jsonschema. No other ``cyclimb`` layer.
 """
 
-from .files import (
-    PART_GLOB,
-    REPO_DIR,
-    DataTableError,
-    UnsafeDestinationError,
-    anthropometry_table,
-    atomic_path,
-    check_destination,
-    data_dir,
-    drillis_contini,
-    numeric_column,
-    read_csv,
-    remove_stale_parts,
-    sha256,
-    table4_1,
-    table4_1_values,
-    write_csv,
-)
-
+# The names of .files load it (numpy, pandas) on first use, so that a module importing only
+# json_schema (papermill's engine, the Snakefile's config check) does not pay for them.
 __all__ = [
     "REPO_DIR",
     "PART_GLOB",
@@ -53,3 +36,18 @@ __all__ = [
     "table4_1_values",
     "write_csv",
 ]
+_FILES = frozenset(__all__)
+
+
+def __getattr__(name):
+    if name in _FILES:
+        from . import files
+
+        value = getattr(files, name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted({*globals(), *_FILES})

@@ -70,6 +70,9 @@ class Context:
             config_files = [DEFAULT_CONFIG] if cfg.exists() else []
         self.config: dict = dict(config)
         self.config_files: tuple[str, ...] = tuple(config_files or ())
+        #: Tables derived from the inputs that several pages use, computed once per
+        #: context (`cyclimb.report.verdicts.claim_table`).
+        self.derived: dict = {}
 
     def models(self) -> list[str]:
         """The models the configuration names (default: printed, then consistent)."""

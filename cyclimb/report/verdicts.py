@@ -125,7 +125,17 @@ def claim_table(ctx: Context) -> tuple[pd.DataFrame, list[str]] | None:
     readings change the verdict, in words; empty when none does). The verdict is the
     default reading's (`verdict_tables`). Claims missing from the results are ``not
     tested``. Returns None without the ledger; else the table and the models.
+
+    Computed once per context (the summary, the figure pages and the claims page read it);
+    each call returns a copy of the table.
     """
+    if "claim_table" not in ctx.derived:
+        ctx.derived["claim_table"] = _claim_table(ctx)
+    got = ctx.derived["claim_table"]
+    return None if got is None else (got[0].copy(), list(got[1]))
+
+
+def _claim_table(ctx: Context) -> tuple[pd.DataFrame, list[str]] | None:
     text = ctx.csv("data/claims.csv", dtype=str)
     if text is None or "id" not in text:
         return None
