@@ -42,7 +42,8 @@ class Tables:
     responses: pd.DataFrame | None = None
     segments: pd.DataFrame | None = None
     substituted: set = field(default_factory=set, repr=False)
-    #: Rows already looked up by `rows_at`: (table id, condition) -> (table, rows, pairs).
+    #: Rows already looked up by `rows_at`: (table id, condition) -> (table, rows, pairs);
+    #: also each column's mask at a value and what `memo` derived from the rows.
     row_memo: dict = field(default_factory=dict, repr=False)
 
 
