@@ -149,12 +149,31 @@ class Admissible:
         return float(self.table["share_excluded"].iloc[0])
 
 
+#: Options the reach of the linkage does not depend on (the loads, the travel direction, the
+#: knee branch of the same closing triangle, where the centres of mass sit): combinations
+#: that differ only in them share one reach computation
+#: (``tests/studies/test_uncertainty.py`` checks the claim for every combination).
+REACH_FREE_OPTIONS = ("pedal_load", "travel_direction", "knee_branch", "com_location")
+
+
+@lru_cache(maxsize=256)
+def _reach_intervals(model, opts) -> tuple:
+    """Reach intervals [%] of the Table 4.1 rider under resolved ``opts``
+    (:func:`cyclimb.model.solver.reachable_saddle`), once per reach-relevant choice."""
+    from cyclimb.model.solver import reachable_saddle
+
+    return tuple(reachable_saddle(model, opts).intervals)
+
+
+def _reach(model, opts) -> tuple:
+    free = {o: getattr(Options().resolve(model), o) for o in REACH_FREE_OPTIONS}
+    return _reach_intervals(model, replace(opts, **free))
+
+
 def _closing_top(model, opts, heights) -> float:
     """Highest height [%] of the reach interval holding every one of ``heights``; NaN if the
     Table 4.1 rider's linkage under ``opts`` does not close at all of them."""
-    from cyclimb.model.solver import reachable_saddle
-
-    for lo, hi in reachable_saddle(model, opts).intervals:
+    for lo, hi in _reach(model, opts):
         if all(lo <= h <= hi for h in heights):
             return float(hi)
     return float("nan")
@@ -223,10 +242,8 @@ def _admissible_once(specs: tuple, model: str) -> Admissible:
 
 def _reach_of(model, by, names, combo):
     """Reach intervals [%] of one combination for the Table 4.1 rider."""
-    from cyclimb.model.solver import reachable_saddle
-
     opts = Options(**{o: by[o].parameters[c] for o, c in zip(names, combo, strict=True)})
-    return reachable_saddle(model, opts.resolve(model)).intervals
+    return _reach(model, opts.resolve(model))
 
 
 def unit_samples(d: int, start: int, stop: int, *, seed: int) -> np.ndarray:

@@ -1,5 +1,6 @@
 """Monte Carlo, chunking, claims and Sobol indices (cyclimb.studies.uncertainty, sensitivity)."""
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -7,7 +8,13 @@ import pandas as pd
 import pytest
 
 from cyclimb import io
-from cyclimb.model.params import CONSISTENT_DEFAULTS, PRINTED_DEFAULTS, thesis_bike, thesis_rider
+from cyclimb.model.params import (
+    CONSISTENT_DEFAULTS,
+    PRINTED_DEFAULTS,
+    Options,
+    thesis_bike,
+    thesis_rider,
+)
 from cyclimb.model.solver import solve
 from cyclimb.studies import sensitivity as sa
 from cyclimb.studies import uncertainty as uq
@@ -288,6 +295,30 @@ def test_admissible_excludes_the_choices_that_cannot_close(specs):
         assert dropped not in cut[option].parameters
         # every kept combination reaches the heights; its top is capped at 100 %
         assert all(75 <= v <= 100 for v in a.top_pct.values())
+
+
+@pytest.mark.parametrize("model", ["consistent", "printed"])
+def test_reach_does_not_depend_on_the_reach_free_options(model):
+    """admissible computes one reach per choice of the other options: every combination's
+    reachable heights must equal those with the REACH_FREE_OPTIONS at the model's default."""
+    from itertools import product
+
+    from cyclimb.model.params import OPTION_CHOICES
+    from cyclimb.model.solver import reachable_saddle
+
+    default = Options().resolve(model)
+    free = {o: getattr(default, o) for o in uq.REACH_FREE_OPTIONS}
+    names = list(uq.MODEL_OPTIONS[model])  # the printed model fixes the reach-free ones
+    seen = 0
+    for combo in product(*(OPTION_CHOICES[o] for o in names)):
+        try:
+            opts = Options(**dict(zip(names, combo, strict=True))).resolve(model)
+        except ValueError:  # an option the printed model fixes
+            continue
+        got = reachable_saddle(model, opts).intervals
+        assert got == reachable_saddle(model, replace(opts, **free)).intervals, opts
+        seen += 1
+    assert seen >= (48 if model == "consistent" else 6)
 
 
 def test_admissible_refuses_a_rule_that_excludes_everything(specs):
