@@ -37,6 +37,9 @@ def conditions(n, rng):
 #: points in the code that has them), ``numba-1t`` one thread, ``mean_abs`` the kernel's
 #: averages without profiles (``solve_reduced``; only in code that has it).
 ENGINES = ("numpy", "numba", "numba-1t", "mean_abs")
+#: Also available (``--engines``): ``total-1t``, the three total moments on one thread
+#: (``solve_reduced(reduce='total', parallel=False)``, what the uncertainty study calls).
+EXTRA_ENGINES = ("total-1t",)
 
 
 def case(engine, model, n, chunk, repeat):
@@ -45,11 +48,14 @@ def case(engine, model, n, chunk, repeat):
     from cyclimb.model import solve
 
     import_s = time.perf_counter() - t0
-    if engine == "mean_abs":
+    if engine in ("mean_abs", "total-1t"):
         from cyclimb.model import solve_reduced
 
+        kw1 = {"reduce": "mean_abs"} if engine == "mean_abs" else {"reduce": "total",
+                                                                   "parallel": False}
+
         def call(*c, **kw):
-            return solve_reduced(*c, reduce="mean_abs", **kw)
+            return solve_reduced(*c, **kw, **kw1)
     else:
         kw1 = {"parallel": False} if engine == "numba-1t" else {}
 
@@ -58,20 +64,23 @@ def case(engine, model, n, chunk, repeat):
     t0 = time.perf_counter()
     call(64.0, 0.0, 75.0, model=model)
     first = time.perf_counter() - t0
-    best = np.inf
+    best = best_cpu = np.inf
     for _ in range(repeat):
         rng = np.random.default_rng(0)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         for start in range(0, n, chunk):
             res = call(*conditions(min(chunk, n - start), rng), model=model,
                        on_unreachable="mask")
-            if n > chunk and engine != "mean_abs":
+            if n > chunk and engine not in ("mean_abs", "total-1t"):
                 np.nansum(res.mean_abs("knee"))  # keep only a reduction
             del res
         best = min(best, time.perf_counter() - t0)
+        best_cpu = min(best_cpu, time.process_time() - c0)
+    # CPU time of all the process's threads: on a shared machine the steadier figure.
     return {"engine": engine, "model": model, "conditions": n, "points": n * 72,
             "chunk": min(chunk, n), "import_s": import_s, "first_call_s": first,
             "seconds": best, "ns_per_point": 1e9 * best / (n * 72),
+            "cpu_seconds": best_cpu, "cpu_ns_per_point": 1e9 * best_cpu / (n * 72),
             "peak_rss_MB": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0}
 
 
@@ -82,7 +91,8 @@ def main(argv=None):
     p.add_argument("--chunk", type=int, default=20_000,
                    help="conditions per call above 10^5 (10^6 runs in chunks)")
     p.add_argument("--repeat", type=int, default=3)
-    p.add_argument("--engines", nargs="+", default=list(ENGINES), choices=ENGINES)
+    p.add_argument("--engines", nargs="+", default=list(ENGINES),
+                   choices=ENGINES + EXTRA_ENGINES)
     p.add_argument("--case", nargs=3, metavar=("ENGINE", "MODEL", "N"), help=argparse.SUPPRESS)
     a = p.parse_args(argv)
     np.seterr(all="ignore")
@@ -108,6 +118,7 @@ def main(argv=None):
             row = {"model": model, "conditions": n}
             for e, x in r.items():
                 row[f"{e}_ns_per_point"] = x["ns_per_point"]
+                row[f"{e}_cpu_ns_per_point"] = x["cpu_ns_per_point"]
                 row[f"{e}_peak_rss_MB"] = x["peak_rss_MB"]
                 if "numpy" in r and e != "numpy":
                     row[f"{e}_speedup_vs_numpy"] = r["numpy"]["seconds"] / x["seconds"]
