@@ -300,11 +300,12 @@ class Conditions:
     crossing_tolerance_rpm: float = 5.0
 
 
-def _segments(col, opts) -> anthropometry.Segments:
+def _segments(col, anthropometric) -> anthropometry.Segments:
     """Segment parameters of one group of samples (eqs 3.113-3.115 and the sampled table
-    fractions; centres of mass at mid-length unless ``com_location='anthropometric'``),
-    as (n, 1) columns that broadcast with the conditions; ``col(name)`` is the group's
-    input ``name`` as such a column."""
+    fractions; centres of mass at mid-length except where ``anthropometric``, the samples
+    with ``com_location='anthropometric'``), as (n, 1) columns that broadcast with the
+    conditions; ``col(name)`` is the group's input ``name`` as such a column, and
+    ``anthropometric`` a bool (n, 1) column."""
     H = col("H")
     l_t, l_s, l_f = anthropometry.segment_lengths(H)
     out = {"l_f": l_f, "l_s": l_s, "l_t": l_t}
@@ -312,8 +313,7 @@ def _segments(col, opts) -> anthropometry.Segments:
         m = col(f"mass_fraction_{seg}") * col("M_R")
         out[f"m_{k}"] = m
         out[f"I_{k}cg"] = m * (col(f"gyration_fraction_{seg}") * out[f"l_{k}"]) ** 2
-        out[f"c_{k}"] = (col(f"com_fraction_{seg}") if opts.com_location == "anthropometric"
-                         else np.full_like(H, 0.5))
+        out[f"c_{k}"] = np.where(anthropometric, col(f"com_fraction_{seg}"), 0.5)
     return anthropometry.Segments(**out)
 
 
@@ -348,9 +348,11 @@ def moments(specs, x, *, model, rpm, accel, saddle_pct, n_angles=72):
     opts = _option_values(specs, x, model, n)
     M = np.empty((3, n) + rpm.shape[1:] + (n_angles,))  # every sample is in one combination
     ok_all = np.zeros(rpm.shape, dtype=bool)
-    names = list(opts)
-    # Samples grouped by option combination (stable: each group in sample order), so that
-    # every group's inputs are contiguous slices of one sorted copy.
+    # Samples grouped by the options the solver reads (stable: each group in sample
+    # order), so that every group's inputs are contiguous slices of one sorted copy; the
+    # centre-of-mass location enters only through the segments' per-sample fractions
+    # (_segments), so both of its choices share a group.
+    names = [o for o in opts if o != "com_location"]
     code = np.zeros(n, dtype=np.int64)
     for o in names:
         code = code * len(opts[o][1]) + opts[o][0]
@@ -358,12 +360,18 @@ def moments(specs, x, *, model, rpm, accel, saddle_pct, n_angles=72):
     edges = np.flatnonzero(np.diff(code[order])) + 1
     floats = {k: np.broadcast_to(np.asarray(v, float), (n,))[order] for k, v in x.items()
               if k not in opts}
+    if "com_location" in opts:
+        idx_com, choices = opts["com_location"]
+        anthropometric = (np.asarray(choices)[idx_com] == "anthropometric")[order]
+    else:
+        fixed = Options().resolve(model).com_location
+        anthropometric = np.full(n, fixed == "anthropometric")
     for a, b in zip(np.r_[0, edges], np.r_[edges, n], strict=True) if n else ():
         chosen = Options(**{o: opts[o][1][opts[o][0][order[a]]] for o in names})
         idx = order[a:b]
         M[:, idx], ok_all[idx] = _solve_group(
             model, chosen.resolve(model), lambda k, a=a, b=b: floats[k][a:b, None],
-            rpm[idx], accel[idx], pct[idx], n_angles)
+            anthropometric[a:b, None], rpm[idx], accel[idx], pct[idx], n_angles)
     return M, ok_all
 
 
@@ -373,15 +381,17 @@ def _bike():
     return thesis_bike()
 
 
-def _solve_group(model, opts, col, rpm, accel, pct, n_angles):
-    """Total moments of one group of samples under one option combination (``col(name)``:
-    the group's input as an (m, 1) column), by :func:`cyclimb.model.solve_reduced`
-    (bit-identical to :func:`cyclimb.model.solve`'s)."""
+def _solve_group(model, opts, col, anthropometric, rpm, accel, pct, n_angles):
+    """Total moments of one group of samples under one combination of the options the
+    solver reads (``col(name)``: the group's input as an (m, 1) column; ``anthropometric``:
+    which samples place the centres of mass by the table), by
+    :func:`cyclimb.model.solve_reduced` (bit-identical to :func:`cyclimb.model.solve`'s)."""
     bike = replace(_bike(), l_x=col("l_x"), F_R=col("F_R"))
     rider = Rider(H=col("H"), M_R=col("M_R"))
     # Only the totals, on one thread: the samples are already spread over processes.
     res = solve_reduced(rpm, accel, pct, col("mu"), reduce="total", model=model,
-                        options=opts, rider=rider, bike=bike, segments=_segments(col, opts),
+                        options=opts, rider=rider, bike=bike,
+                        segments=_segments(col, anthropometric),
                         n_angles=n_angles, on_unreachable="mask", parallel=False)
     return res.values, res.reachable
 

@@ -67,6 +67,32 @@ def test_moments_match_solve_at_thesis_point(model, specs):
         np.testing.assert_allclose(M[j, 0], getattr(r, name).total, rtol=0, atol=1e-9)
 
 
+def test_moments_of_mixed_centre_of_mass_choices_match_solve(specs):
+    """Samples of both centre-of-mass choices are solved in one group: each must get the
+    moments solve gives it under its own choice (Winter 2009 fractions, Table 4.1 rider)."""
+    s = uq.model_inputs(specs, "consistent")
+    one = thesis_point("consistent", s)
+    x = {k: np.repeat(v, 4) for k, v in one.items()}
+    choices = next(p.parameters for p in s if p.name == "com_location")
+    x["com_location"] = np.array([choices.index(c) for c in
+                                  ("anthropometric", "midpoint", "midpoint", "anthropometric")])
+    x["H"] = np.array([1.70, 1.78, 1.86, 1.90])
+    rpm, accel, pct = np.array([[64.0, 100.0]]), np.array([[0.0, 3.0]]), np.array([[75.0, 78.0]])
+    M, ok = uq.moments(s, x, model="consistent", rpm=rpm, accel=accel, saddle_pct=pct)
+    assert ok.all()
+    for i in range(4):
+        opts = Options(com_location=choices[x["com_location"][i]])
+        r = solve(rpm[0], accel[0], pct[0], 0.0, model="consistent", options=opts,
+                  rider=replace(thesis_rider(), H=float(x["H"][i])))
+        for j, name in enumerate(("ankle", "knee", "hip")):
+            np.testing.assert_allclose(M[j, i], getattr(r, name).total, rtol=0, atol=1e-9)
+    # the choice matters, so a sample given the other choice's moments would fail above
+    mid = solve(rpm[0], accel[0], pct[0], 0.0, model="consistent",
+                options=Options(com_location="midpoint"),
+                rider=replace(thesis_rider(), H=float(x["H"][0])))
+    assert np.abs(M[1, 0] - mid.knee.total).max() > 0.01  # N m
+
+
 @pytest.mark.parametrize("model", ["consistent", "printed"])
 def test_affine_reconstruction_matches_direct_sweep(model, specs):
     """Averages from three solves (affine in q1_d^2 and xdd) equal a direct solve."""
