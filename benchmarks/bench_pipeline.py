@@ -11,9 +11,12 @@ it, it times
 3. a one-value config change (``sweep.profile_rpm`` gains 120 rpm): which jobs rerun and
    how long the rerun takes,
 
-and prints JSON with the times, the before/after ratios and the per-rule job time of the
-clean run (from Snakemake's benchmark-free log: wall time of each job). Numba's cache is
-per checkout, so the clean run of this checkout includes compiling the kernel once.
+and prints JSON with the times, the CPU time of each run (user + system of every process
+snakemake waited for, jobs included), the before/after ratios and the per-rule job time of
+the clean run (from Snakemake's benchmark-free log: wall time of each job), with the figure
+jobs (``*_figures``, ``*_overlay``, ``linkage_animation``, ``figure_index``) before and after
+in one table, ``figure_jobs``. Numba's cache is per checkout, so the clean run of this
+checkout includes compiling the kernel once.
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ import argparse
 import json
 import os
 import re
+import resource
 import shutil
 import subprocess
 import sys
@@ -31,17 +35,28 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
+#: The rules that draw figures: ``figure_jobs`` compares their job time before and after.
+FIGURE_RULES = re.compile(r"_figures$|_overlay$|^linkage_animation$|^figure_index$")
 CHANGE = ("profile_rpm: [10, 50, 64, 80, 110, 130]", "profile_rpm: [10, 50, 64, 80, 110, 120, 130]")
 
 
-def run(args, cwd):
+def _children_cpu_s() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def run(args, cwd, cpu=None, key=""):
+    """Run snakemake ``args`` in ``cwd``; returns (wall seconds, output). With ``cpu`` (a
+    dict), ``cpu[key]`` gets the run's CPU seconds (its processes and their children)."""
     env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ['PATH']}")
     env.pop("PYTHONPATH", None)  # each copy imports its own cyclimb (see _pth below)
     env["PYTHONPATH"] = str(cwd)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), _children_cpu_s()
     proc = subprocess.run([str(BIN / "snakemake"), *args], cwd=cwd, env=env,
                           capture_output=True, text=True)
     dt = time.perf_counter() - t0
+    if cpu is not None:
+        cpu[key] = round(_children_cpu_s() - c0, 1)
     if proc.returncode != 0:
         logs = sorted(set(re.findall(r"log: (\S+) \(check log", proc.stdout + proc.stderr)))
         tails = "".join(f"\n== {f}\n" + (Path(cwd) / f).read_text(errors="replace")[-3000:]
@@ -104,10 +119,10 @@ def export(ref: str, dest: Path) -> Path:
 
 
 def bench(root: Path, j: int, extra) -> dict:
-    out = {}
-    out["clean_s"], text = run([f"-j{j}", *extra], root)
+    out, cpu = {}, {}
+    out["clean_s"], text = run([f"-j{j}", *extra], root, cpu, "clean_cpu_s")
     out["clean_job_seconds"] = job_seconds(text)
-    out["noop_s"], _ = run([f"-j{j}", *extra], root)
+    out["noop_s"], _ = run([f"-j{j}", *extra], root, cpu, "noop_cpu_s")
     cfg = root / "config/config.yaml"
     text = cfg.read_text()
     if CHANGE[0] not in text:
@@ -116,8 +131,24 @@ def bench(root: Path, j: int, extra) -> dict:
     _, dry = run(["-n", "--configfile", "config/changed.yaml", *extra], root)
     out["one_value_change_jobs"] = jobs(dry)
     out["one_value_change_s"], _ = run([f"-j{j}", "--configfile", "config/changed.yaml", *extra],
-                                       root)
+                                       root, cpu, "one_value_change_cpu_s")
+    out.update(cpu)
     return out
+
+
+def figure_jobs(result: dict) -> dict:
+    """Job time of each figure rule in the clean runs [s]: ``{rule: {before, after,
+    ratio}}`` and their ``total`` (``before``/``ratio`` only when there is a baseline)."""
+    runs = {k: result[k]["clean_job_seconds"] for k in ("before", "after") if k in result}
+    rules = sorted({r for secs in runs.values() for r in secs if FIGURE_RULES.search(r)})
+    table = {}
+    for rule in [*rules, "total"]:
+        row = {k: (sum(v for r, v in secs.items() if r in rules) if rule == "total"
+                   else secs.get(rule, 0.0)) for k, secs in runs.items()}
+        if row.get("before") is not None and row.get("after"):
+            row["ratio"] = round(row["before"] / row["after"], 2)
+        table[rule] = row
+    return table
 
 
 def main(argv=None):
@@ -148,7 +179,9 @@ def main(argv=None):
             print(json.dumps({name: result[name]}), file=sys.stderr, flush=True)
         if "before" in result:
             result["ratios"] = {k: result["before"][k] / result["after"][k]
-                                for k in ("clean_s", "noop_s", "one_value_change_s")}
+                                for k in ("clean_s", "noop_s", "one_value_change_s",
+                                          "clean_cpu_s")}
+        result["figure_jobs"] = figure_jobs(result)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     result["load_average_end"] = os.getloadavg()
