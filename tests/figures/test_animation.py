@@ -7,7 +7,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import pytest  # noqa: E402
 
 from cyclimb import model as model_mod  # noqa: E402
 from cyclimb.app import explore_view as ev  # noqa: E402
@@ -25,11 +24,12 @@ def _frames(state):
     return revolution_frames(state, q1, pts, result, None, limb_length_m=view.limb_length_m)
 
 
-@pytest.mark.parametrize("model", ["consistent", "printed"])  # printed: some open frames
-def test_save_gif_matches_funcanimation_and_renders_each_frame_once(tmp_path, model):
+def test_save_gif_matches_funcanimation_and_renders_each_frame_once(tmp_path):
+    """Printed model at 75 %: the loop closes at some frames and not at others, so both the
+    moved and the redrawn frames are compared."""
     from matplotlib.animation import FuncAnimation, PillowWriter
 
-    state = replace(ev.State(), model=model)
+    state = replace(ev.State(), model="printed")
     with plt.style.context("cyclimb.figures.paper"):
         fig, frame, n = _frames(state)
         renders = []
