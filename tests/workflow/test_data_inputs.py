@@ -62,8 +62,10 @@ READERS = {
     "data/published_values.csv": {"published_study", "validation", "validation_tables",
                                   "report"},
     "data/validation_protocol.csv": {"validation", "validation_tables", "report"},
+    # the uncertainty notebook's captions come from cyclimb.studies.uncertainty_reference,
+    # which imports cyclimb.studies.uncertainty, the module that reads the table
     "data/uncertainty_inputs.csv": {"uq_chunk", "uq_merge", "uq_sobol", "uq_reference",
-                                    "report"},
+                                    "uncertainty", "report"},
     "data/reference_curves/pending.csv": {"validation", "validation_tables", "figure_index",
                                           *OVERLAYS},
     "data/reference_curves/schema.json": {"validation", "validation_tables", "figure_index",
