@@ -64,25 +64,45 @@ CLEAN_RUNS = {
 }
 
 
+class CleanRuns:
+    """The session's clean pipeline runs by fixture name; :meth:`wait` starts a run that
+    was not started with the session, then waits for it."""
+
+    def __init__(self, tmp_path_factory):
+        self._factory, self._runs = tmp_path_factory, {}
+
+    def start(self, name: str) -> None:
+        from tests.workflow.conftest import CleanRun
+
+        if name not in self._runs:
+            folder, args = CLEAN_RUNS[name]
+            self._runs[name] = CleanRun(self._factory.mktemp(folder) / "main", *args)
+
+    def wait(self, name: str) -> Path:
+        self.start(name)
+        return self._runs[name].wait()
+
+    def stop(self) -> None:
+        for run in self._runs.values():
+            run.stop()
+
+
 @pytest.fixture(scope="session", autouse=True)
 def clean_runs(request, tmp_path_factory):
     """Start, as the session starts, each clean pipeline run that a selected test needs, in
     the background: the runs take minutes and mostly wait on job start-ups, so the other
     tests run beside them instead of after them. The fixtures of test_pipeline.py wait for
     their run (its exit status, and its log on failure, are checked there)."""
-    from tests.workflow.conftest import CleanRun
-
-    needed = {name for item in request.session.items if item.path == PIPELINE_TESTS
+    needed = {name for item in request.session.items
+              if Path(item.path).resolve() == PIPELINE_TESTS.resolve()
               for name in getattr(item, "fixturenames", ()) if name in CLEAN_RUNS}
-    runs = {}
+    runs = CleanRuns(tmp_path_factory)
     try:
         for name in sorted(needed):
-            folder, args = CLEAN_RUNS[name]
-            runs[name] = CleanRun(tmp_path_factory.mktemp(folder) / "main", *args)
+            runs.start(name)
         yield runs
     finally:
-        for run in runs.values():
-            run.stop()
+        runs.stop()
 
 
 def pytest_collection_modifyitems(items):

@@ -60,13 +60,13 @@ def _outputs(root: Path):
 def built(clean_runs):
     """One clean run of the reduced pipeline (every rule, notebook and the report on
     config/ci.yaml) in a copy of the tracked files, shared by the tests below."""
-    return clean_runs["built"].wait()
+    return clean_runs.wait("built")
 
 
 @pytest.fixture(scope="session")
 def built_again(clean_runs):
     """The same clean run from the same sources in another folder (the slow tier)."""
-    return clean_runs["built_again"].wait()
+    return clean_runs.wait("built_again")
 
 
 @pytest.mark.pipeline
