@@ -185,6 +185,7 @@ class _CumulativeLogit:
 def firth_cumulative_logit(X: np.ndarray, y: np.ndarray | None,
                            start: np.ndarray | None = None, *,
                            counts: np.ndarray | None = None,
+                           start_thresholds: np.ndarray | None = None,
                            ) -> tuple[np.ndarray, np.ndarray, bool]:
     """Firth-penalised cumulative-logit (proportional-odds) fit.
 
@@ -205,6 +206,8 @@ def firth_cumulative_logit(X: np.ndarray, y: np.ndarray | None,
     counts : ndarray, shape (n, K), optional
         In place of ``y``: the responses of each category (columns, every one occurring)
         at each row of ``X`` (distinct rows).
+    start_thresholds : ndarray, shape (K - 1,), optional
+        Starting thresholds (increasing) in place of the empirical cumulative logits.
 
     Returns
     -------
@@ -235,9 +238,12 @@ def firth_cumulative_logit(X: np.ndarray, y: np.ndarray | None,
         np.add.at(counts, (pat.ravel(), yi.ravel()), 1.0)
     counts = np.asarray(counts, float)
     K = counts.shape[1]
-    cum = np.cumsum(counts.sum(axis=0))[:-1] / counts.sum()
-    c0 = np.log(cum / (1 - cum))
-    c0 = c0[0] + np.concatenate([[0.0], np.cumsum(np.maximum(np.diff(c0), 1e-3))])
+    if start_thresholds is None:
+        cum = np.cumsum(counts.sum(axis=0))[:-1] / counts.sum()
+        c0 = np.log(cum / (1 - cum))
+        c0 = c0[0] + np.concatenate([[0.0], np.cumsum(np.maximum(np.diff(c0), 1e-3))])
+    else:
+        c0 = np.asarray(start_thresholds, float)
     theta = np.concatenate([c0, np.zeros(X.shape[1]) if start is None
                             else np.asarray(start, float)])
     with np.errstate(over="ignore", under="ignore", divide="ignore", invalid="ignore"):
@@ -361,7 +367,8 @@ def bootstrap_firth_estimates(responses: pd.DataFrame, *, n_boot: int = 999,
 
     The subjects are resampled with replacement (``np.random.default_rng(seed)``, one
     ``choice`` of all subjects per resample); each resample is refitted by
-    :func:`firth_cumulative_logit` from the full sample's slopes. NaN where a term's column
+    :func:`firth_cumulative_logit` from the full sample's slopes (and thresholds, where
+    every response category was drawn). NaN where a term's column
     is constant in the resample (e.g. no athlete drawn: not estimable there) and in every
     term of a resample whose fit does not converge.
     """
@@ -369,7 +376,7 @@ def bootstrap_firth_estimates(responses: pd.DataFrame, *, n_boot: int = 999,
     subjects = responses["subject"].unique()
     est = np.full((n_boot, len(TERMS)), np.nan)
     X0, y0 = design(responses).to_numpy(), responses["response"].to_numpy()
-    _, full, _ = firth_cumulative_logit(X0, y0)
+    thr_full, full, _ = firth_cumulative_logit(X0, y0)
     # A resample's fit needs only its count of each response at each covariate pattern:
     # the sum of the drawn subjects' counts.
     patterns, pat = np.unique(X0, axis=0, return_inverse=True)
@@ -384,8 +391,9 @@ def bootstrap_firth_estimates(responses: pd.DataFrame, *, n_boot: int = 999,
         rows, cats = counts.sum(axis=1) > 0, counts.sum(axis=0) > 0
         X = patterns[rows]
         keep = np.ptp(X, axis=0) > 0
-        _, slopes, ok = firth_cumulative_logit(X[:, keep], None, start=full[keep],
-                                               counts=counts[rows][:, cats])
+        _, slopes, ok = firth_cumulative_logit(
+            X[:, keep], None, start=full[keep], counts=counts[rows][:, cats],
+            start_thresholds=thr_full if cats.all() else None)
         if ok:
             est[b, keep] = slopes
     return est

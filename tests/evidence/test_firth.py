@@ -141,6 +141,11 @@ def test_fit_on_the_thesis_tables_matches_the_reference_and_the_written_values(r
     np.testing.assert_allclose(slopes, WRITTEN_0BF845F["coef_firth"], atol=1e-5)
     model = co._CumulativeLogit(*_grouped(X, y))
     assert np.max(np.abs(model.terms(np.concatenate([thr, slopes]))[1])) < 1e-8
+    # the optimum does not depend on where the steps start
+    thr_w, slopes_w, ok_w = co.firth_cumulative_logit(X, y, start=np.full(5, 3.0),
+                                                      start_thresholds=[-3.0, -1.0, 1.0, 3.0])
+    assert ok_w
+    np.testing.assert_allclose(np.r_[thr_w, slopes_w], np.r_[thr, slopes], atol=1e-8)
 
 
 @pytest.mark.parametrize("cells", [(7, 3, 2, 8), (5, 0, 2, 6), (4, 4, 1, 9), (0, 6, 6, 0)])
@@ -165,12 +170,14 @@ def _resample_rows(responses, n):
 def test_bootstrap_resamples_equal_refits_on_their_rows(responses):
     est = co.bootstrap_firth_estimates(responses, n_boot=19)
     X0 = co.design(responses).to_numpy()
-    _, full, _ = co.firth_cumulative_logit(X0, responses["response"].to_numpy())
+    thr, full, _ = co.firth_cumulative_logit(X0, responses["response"].to_numpy())
     for b, draw in enumerate(_resample_rows(responses, 19)):
         X = co.design(draw).to_numpy()
         keep = np.ptp(X, axis=0) > 0
+        every = draw["response"].nunique() == responses["response"].nunique()
         _, slopes, ok = co.firth_cumulative_logit(X[:, keep], draw["response"].to_numpy(),
-                                                  start=full[keep])
+                                                  start=full[keep],
+                                                  start_thresholds=thr if every else None)
         assert ok
         assert np.array_equal(est[b, keep], slopes)
         assert np.isnan(est[b, ~keep]).all()
@@ -207,9 +214,9 @@ def test_a_fit_that_cannot_converge_says_so(monkeypatch):
 def test_a_resample_that_does_not_converge_is_left_out(responses, monkeypatch):
     fit, calls = co.firth_cumulative_logit, []
 
-    def failing_third(X, y, start=None, *, counts=None):
+    def failing_third(X, y, start=None, **kw):
         calls.append(1)
-        thr, slopes, ok = fit(X, y, start, counts=counts)
+        thr, slopes, ok = fit(X, y, start, **kw)
         return thr, slopes, ok and len(calls) != 4  # the full-sample fit, then resample 2
 
     good = co.bootstrap_firth_estimates(responses, n_boot=10)
