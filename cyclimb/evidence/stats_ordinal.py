@@ -223,11 +223,10 @@ def firth_cumulative_logit(X: np.ndarray, y: np.ndarray | None,
     Quasi-Newton steps on the modified score (:class:`_CumulativeLogit`: gradient and
     information in closed form) with the observed information of l (the penalty's
     curvature left out), or Fisher scoring (the expected information) where the observed
-    one is not positive definite; each step is shortened
-    to at most :data:`FIRTH_MAX_STEP` in every parameter and then halved until the
-    thresholds stay ordered and the penalised log-likelihood does not fall. It
-    stops when the gradient is below 1e-10 or no step helps, after at most
-    :data:`FIRTH_MAXITER` steps.
+    one is not positive definite. Each step is shortened to at most
+    :data:`FIRTH_MAX_STEP` in every parameter and then halved until the thresholds stay
+    ordered and the penalised log-likelihood does not fall. It stops when the gradient is
+    below 1e-10 or no step helps, after at most :data:`FIRTH_MAXITER` steps.
     """
     X = np.asarray(X, float)
     if counts is None:
@@ -368,9 +367,9 @@ def bootstrap_firth_estimates(responses: pd.DataFrame, *, n_boot: int = 999,
     The subjects are resampled with replacement (``np.random.default_rng(seed)``, one
     ``choice`` of all subjects per resample); each resample is refitted by
     :func:`firth_cumulative_logit` from the full sample's slopes (and thresholds, where
-    every response category was drawn). NaN where a term's column
-    is constant in the resample (e.g. no athlete drawn: not estimable there) and in every
-    term of a resample whose fit does not converge.
+    every response category was drawn). NaN where a term's column is constant in the
+    resample (e.g. no athlete drawn: not estimable there) and in every term of a resample
+    whose fit does not converge.
     """
     rng = np.random.default_rng(seed)
     subjects = responses["subject"].unique()
