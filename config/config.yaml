@@ -98,7 +98,7 @@ subjects:
     saddle_pct: [95, 75, 40]
   # Subject-bootstrap resamples behind the 95 % percentile intervals of the Firth odds
   # ratios (not stated in the thesis: 999, a customary count for a 95 % interval; about
-  # 0.1 s each). The report states the number used; the resampling seed is 0.
+  # 5 ms of CPU each). The report states the number used; the resampling seed is 0.
   bootstrap_resamples: 999
 
 # The report's own figures: the labelled linkage of section 3.1 (Fig 3.4) at a crank angle
