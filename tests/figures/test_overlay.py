@@ -7,23 +7,15 @@ import matplotlib.pyplot as plt  # noqa: E402
 import pytest  # noqa: E402
 
 from cyclimb.figures import chapter4, claimed, overlay, registry  # noqa: E402
-from cyclimb.studies import sweeps  # noqa: E402
+
+from .sweep_tables import small_tables  # noqa: E402
 
 SADDLES = [72.0, 75.0, 80.0, 85.0, 90.0, 95.0, 100.0]
 
 
 @pytest.fixture(scope="module")
 def tables():
-    out = {}
-    fr = sweeps.friction_table(mu=[0.0, 0.05], accel=[0.0, 5.0])
-    for m in ("printed", "consistent"):
-        prof = sweeps.sweep(m, rpm=[10.0, 64.0], accel=[0.0], saddle_pct=SADDLES,
-                            substitute=True)
-        avg = sweeps.averages(sweeps.sweep(m, rpm=[5.0, 40.0, 64.0, 130.0],
-                                           accel=[0.0, 1.0, 2.0, 3.0, 4.0, 5.0],
-                                           saddle_pct=SADDLES, substitute=True))
-        out[m] = {"profiles": prof, "averages": avg, "friction": fr}
-    return out
+    return small_tables(SADDLES, [5.0, 40.0, 64.0, 130.0], [0.0, 1.0, 2.0, 3.0, 4.0, 5.0])
 
 
 def _texts(fig, gid):
