@@ -36,7 +36,11 @@ KERNEL := cyclimb
 # The installer of .venv: uv (a Rust installer from PyPI; it reads the same requirements
 # files and installs the same pins, several times faster than pip: benchmarks/README.md)
 # when it is on PATH, else this uv is bootstrapped into .venv with pip; INSTALLER=pip, or a
-# failed bootstrap, installs with pip.
+# failed bootstrap, installs with pip. uv is told to compile the installed modules to
+# bytecode, as pip does by default: where PYTHONDONTWRITEBYTECODE is set (as on the
+# development and CI machines) nothing else ever writes the .pyc files, and every process
+# would compile numpy, pandas, matplotlib, papermill ... from source again (about 4 CPU-s
+# per notebook job, 1.4 s per Snakemake start: benchmarks/README.md, "Fresh set-up").
 INSTALLER ?= uv
 UV_VERSION := 0.13.8
 
@@ -70,7 +74,7 @@ unlock: $(STAMP) ## remove the lock a killed snakemake left (only if none runs i
 
 venv: $(STAMP) ## only build .venv (requirements.txt with uv or pip, cyclimb editable, kernel "cyclimb")
 
-# `install ARGS` in a recipe: `uv pip install --python .venv/bin/python ARGS` or
+# `install ARGS` in a recipe: `uv pip install --compile-bytecode --python .venv/bin/python ARGS` or
 # `.venv/bin/python -m pip install ARGS`, as INSTALLER and the bootstrap decide (above).
 define USE_INSTALLER
 installer=pip; \
@@ -79,8 +83,8 @@ if [ "$(INSTALLER)" = uv ]; then \
     || echo "uv==$(UV_VERSION) could not be installed: installing with pip" >&2; \
   if command -v uv >/dev/null 2>&1; then installer=uv; fi; \
 fi; \
-if [ $$installer = uv ]; then install() { echo "uv pip install --python $(BIN)/python $$*"; \
-  uv pip install --python $(BIN)/python "$$@"; }; \
+if [ $$installer = uv ]; then install() { echo "uv pip install --compile-bytecode --python $(BIN)/python $$*"; \
+  uv pip install --compile-bytecode --python $(BIN)/python "$$@"; }; \
 else install() { echo "$(BIN)/python -m pip install $$*"; $(BIN)/python -m pip install "$$@"; }; fi;
 endef
 

@@ -161,7 +161,7 @@ def test_the_pipeline_lock_leaves_the_test_tools_to_make_test(lock):
 
 
 @pytest.mark.parametrize("installer,expected", [
-    ("uv", "uv pip install --python .venv/bin/python"),
+    ("uv", "uv pip install --compile-bytecode --python .venv/bin/python"),
     ("pip", ".venv/bin/python -m pip install"),
 ])
 def test_make_installs_with_uv_and_falls_back_to_pip(installer, expected):
