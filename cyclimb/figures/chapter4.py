@@ -13,6 +13,7 @@ Plot functions take ``ax`` and tables and return ``ax``; none sets rcParams.
 
 from __future__ import annotations
 
+import textwrap
 from dataclasses import dataclass, field
 
 import matplotlib.pyplot as plt
@@ -74,7 +75,11 @@ class Selection:
 
     ``rows``: profile or average rows (empty when nothing can be drawn); ``status``:
     ``ok``, ``substituted: ...`` or ``not_reachable: ...``; ``substituted``: pairs
-    (thesis height, computed height) [%]; ``title``: the conditions, for the axes title.
+    (thesis height, computed height) [%]; ``title``: the conditions, for the axes title,
+    with the saddle height the rows were computed at (`saddle_title`); ``conditions``:
+    (crank speed [rpm], thesis saddle height [%], acceleration [m/s^2]) of the title, None
+    where it names none; ``drawn``: ``{model: saddle height [%] computed at}`` where the
+    figure is drawn at one saddle height.
     """
 
     spec: FigureSpec
@@ -84,6 +89,8 @@ class Selection:
     title: str = ""
     substituted: tuple[tuple[float, float], ...] = ()
     missing: tuple[float, ...] = field(default=())
+    conditions: tuple = ()
+    drawn: dict = field(default_factory=dict)
 
     @property
     def drawable(self) -> bool:
@@ -101,15 +108,41 @@ def _select(df, **conds):
     return df[mask]
 
 
-def _condition_text(rpm=None, saddle=None, accel=None):
+def saddle_title(saddle: float, drawn: dict[str, float] | None = None) -> str:
+    """The saddle height of a figure's title: the height its curves were computed at.
+
+    ``drawn`` maps a model to the height [%] its rows were computed at
+    (``saddle_computed_pct``); where that is not the thesis height ``saddle`` (it cannot
+    close the linkage, erratum E-REACH) the title gives the drawn height and says so:
+    ``saddle 99.4 % (100 % does not close)`` for one model, and with several models on
+    one axes ``saddle 100 % (consistent model: 99.4 %, 100 % does not close)``.
+    """
+    moved = {m: h for m, h in (drawn or {}).items() if not np.isclose(h, saddle)}
+    if not moved:
+        return f"saddle {saddle:g} %"
+    if len(moved) == len(drawn) and len(set(moved.values())) == 1:
+        return f"saddle {next(iter(moved.values())):g} % ({saddle:g} % does not close)"
+    return (f"saddle {saddle:g} % ("
+            + "; ".join(f"{m} model: {h:g} %" for m, h in moved.items())
+            + f", {saddle:g} % does not close)")
+
+
+def condition_text(rpm=None, saddle=None, accel=None, drawn=None) -> str:
+    """The conditions of a figure for its title: ``64 rpm, saddle 75 %, 0 m/s$^2$``, any
+    of them left out where None; ``drawn`` as `saddle_title`."""
     parts = []
     if rpm is not None:
         parts.append(f"{rpm:g} rpm")
     if saddle is not None:
-        parts.append(f"saddle {saddle:g} %")
+        parts.append(saddle_title(saddle, drawn))
     if accel is not None:
         parts.append(f"{accel:g} m/s$^2$")
     return ", ".join(parts)
+
+
+def _drawn(model, saddle, pairs) -> dict[str, float]:
+    """``{model: height}`` the rows of thesis height ``saddle`` were computed at."""
+    return {model: next((c for t, c in pairs if np.isclose(t, saddle)), saddle)}
 
 
 def substitutions(rows: pd.DataFrame) -> tuple[tuple[float, float], ...]:
@@ -144,17 +177,21 @@ def select(spec: FigureSpec, model: str, tables: dict, defaults: Defaults,
                        friction_coeff=mu)
         if rows.empty:
             raise ValueError(f"{spec.figure}: no rows in profiles for "
-                             f"{_condition_text(rpm, saddle, accel)}")
+                             f"{condition_text(rpm, saddle, accel)}")
         pairs = substitutions(rows)
+        drawn = _drawn(model, saddle, pairs)
         return Selection(spec, model, rows, _status(rows, pairs, f"saddle {saddle:g} %",
                                                     reach_text),
-                         _condition_text(rpm, saddle, accel), pairs)
+                         condition_text(rpm, saddle, accel, drawn), pairs,
+                         conditions=(rpm, saddle, accel), drawn=drawn)
     if spec.kind == "average_vs_accel":
         rows = _select(tables["averages"], cadence_rpm=rpm, saddle_pct=saddle, friction_coeff=mu)
         pairs = substitutions(rows)
+        drawn = _drawn(model, saddle, pairs)
         return Selection(spec, model, rows, _status(rows, pairs, f"saddle {saddle:g} %",
-                                                    reach_text), _condition_text(rpm, saddle),
-                         pairs)
+                                                    reach_text),
+                         condition_text(rpm, saddle, None, drawn), pairs,
+                         conditions=(rpm, saddle, None), drawn=drawn)
     if spec.kind == "average_vs_saddle":
         every = _select(tables["averages"], cadence_rpm=rpm, friction_coeff=mu)
         rows = every[every["reachable"].astype(bool)]
@@ -168,14 +205,16 @@ def select(spec: FigureSpec, model: str, tables: dict, defaults: Defaults,
                       + f" % cannot close the linkage (not drawn). {reach_text}").rstrip()
         else:
             status = substitution_status(pairs) if pairs else "ok"
-        return Selection(spec, model, rows, status, _condition_text(rpm), pairs, missing)
+        return Selection(spec, model, rows, status, condition_text(rpm), pairs, missing)
     if spec.kind == "moment_vs_cadence":
         rows = _select(tables["averages"], saddle_pct=saddle, accel_m_s2=accel,
                        friction_coeff=mu).sort_values("cadence_rpm")
         pairs = substitutions(rows)
+        drawn = _drawn(model, saddle, pairs)
         return Selection(spec, model, rows, _status(rows, pairs, f"saddle {saddle:g} %",
                                                     reach_text),
-                         _condition_text(None, saddle, accel), pairs)
+                         condition_text(None, saddle, accel, drawn), pairs,
+                         conditions=(None, saddle, accel), drawn=drawn)
     if spec.kind == "friction":
         return Selection(spec, model, tables["friction"], "ok")
     raise ValueError(f"{spec.figure}: kind {spec.kind!r} is not drawn by chapter4.draw")
@@ -277,7 +316,8 @@ def plot_selection(ax, sel: Selection, *, model_label: str = "", linestyle="-", 
     line = {"ls": linestyle, **({"color": single_color} if single_color else {})}
     if spec.kind == "moment":
         # with a model label (both models on one axes) the axes title gives the conditions
-        label = model_name(model_label) if model_label else sel.title
+        # (a title that names a substituted saddle height takes two lines)
+        label = model_name(model_label) if model_label else textwrap.fill(sel.title, 40)
         moment_profile(ax, rows, joints[0], label=label, **line)
     elif spec.kind == "components":
         component_profile(ax, rows, joints[0])

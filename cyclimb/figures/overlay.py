@@ -83,6 +83,16 @@ def _status(selections) -> str:
     return "substituted: " + "; ".join(subs) if subs else "ok"
 
 
+def shared_title(sels) -> str:
+    """The title of one axes that holds every model's curves: the conditions, with the
+    saddle height each drawn model was computed at (`chapter4.saddle_title`)."""
+    drawn = {m: h for s in sels if s.drawable and not s.rows.empty for m, h in s.drawn.items()}
+    if not sels[0].conditions or not drawn:
+        return sels[0].title
+    rpm, saddle, accel = sels[0].conditions
+    return chapter4.condition_text(rpm, saddle, accel, drawn)
+
+
 def draw_overlay(spec: FigureSpec, tables_by_model: dict, defaults: chapter4.Defaults,
                  reach_texts: dict | None = None, *, ref_status=None, pending=None):
     """Draw figure part ``spec`` with every model of ``tables_by_model`` (model -> tables
@@ -140,7 +150,7 @@ def draw_overlay(spec: FigureSpec, tables_by_model: dict, defaults: chapter4.Def
         note_under(axes[0], key, y=y if notes[id(axes[0])] or not panels else -0.22,
                    width=64 if panels else 80)
     if not panels and sels[0].title:
-        axes[0].set_title(sels[0].title, fontsize="small", pad=8)
+        axes[0].set_title(shared_title(sels), fontsize="small", pad=8)
     if panels:
         for ax in axes[1:]:
             ax.set_ylabel("")

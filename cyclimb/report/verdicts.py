@@ -160,8 +160,8 @@ def _claim_table(ctx: Context) -> tuple[pd.DataFrame, list[str]] | None:
                     cols[k].append(empty)
                 continue
             detail = words.detail_lines(row.value)
-            if row.substitution:
-                detail.append(_substitution_words(row))
+            if row.substitution:  # first: the values below name the thesis's height
+                detail.insert(0, _substitution_words(row))
             diff = other.get((cid, m))
             n_other = 0 if diff is None else len(diff)
             if n_other:
