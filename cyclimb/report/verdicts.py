@@ -120,9 +120,10 @@ def claim_table(ctx: Context) -> tuple[pd.DataFrame, list[str]] | None:
     Columns: ``id, section, group, claim, thesis_value, figures`` and per model
     ``<model>_verdict``, ``<model>_value`` (the check's measured value, whole),
     ``<model>_short`` (it in one phrase, `cyclimb.report.words.short_value`),
-    ``<model>_detail`` (a list of lines: each measure, the height computed, and the other
-    readings that change the verdict, in words) and ``<model>_other`` (how many other
-    readings change the verdict, in words; empty when none does). The verdict is the
+    ``<model>_detail`` (a list of lines: the height computed where it is not the
+    thesis's, each measure, and the other readings that change the verdict, in words)
+    and ``<model>_other`` (how many other readings change the verdict, in words; empty
+    when none does). The verdict is the
     default reading's (`verdict_tables`). Claims missing from the results are ``not
     tested``. Returns None without the ledger; else the table and the models.
 
