@@ -64,6 +64,11 @@ CLEAN_RUNS = {
 }
 
 
+#: Session fixtures (below) that hand other test files the folder of a clean run, by the
+#: run's name: tests that read what the reduced pipeline drew and built.
+RUN_READERS = {"reduced_build": "built"}
+
+
 class CleanRuns:
     """The session's clean pipeline runs by fixture name; :meth:`wait` starts a run that
     was not started with the session, then waits for it."""
@@ -96,6 +101,8 @@ def clean_runs(request, tmp_path_factory):
     needed = {name for item in request.session.items
               if Path(item.path).resolve() == PIPELINE_TESTS.resolve()
               for name in getattr(item, "fixturenames", ()) if name in CLEAN_RUNS}
+    needed |= {RUN_READERS[name] for item in request.session.items
+               for name in getattr(item, "fixturenames", ()) if name in RUN_READERS}
     runs = CleanRuns(tmp_path_factory)
     try:
         for name in sorted(needed):
@@ -105,9 +112,26 @@ def clean_runs(request, tmp_path_factory):
         runs.stop()
 
 
+@pytest.fixture(scope="session")
+def reduced_build(clean_runs) -> Path:
+    """The folder of the session's clean run of the reduced pipeline (config/ci.yaml: every
+    rule, notebook and the report; the run of ``built`` in tests/workflow/test_pipeline.py),
+    for tests that check what the pipeline drew and built. Read it, never write to it."""
+    return clean_runs.wait("built")
+
+
 def pytest_collection_modifyitems(items):
     """Mark ``subprocess`` every test that takes a snakemake project fixture: each starts
-    snakemake (a dry run at least, seconds of planning) in a child process."""
+    snakemake (a dry run at least, seconds of planning) in a child process. Mark
+    ``pipeline`` every test that reads a clean run (`RUN_READERS`), and run those last, so
+    that the other tests run while the run is still going."""
+    readers = []
     for item in items:
-        if SNAKEMAKE_FIXTURES & set(getattr(item, "fixturenames", ())):
+        names = set(getattr(item, "fixturenames", ()))
+        if SNAKEMAKE_FIXTURES & names:
             item.add_marker(pytest.mark.subprocess)
+        if RUN_READERS.keys() & names:
+            item.add_marker(pytest.mark.pipeline)
+            readers.append(item)
+    last = set(map(id, readers))
+    items[:] = [item for item in items if id(item) not in last] + readers

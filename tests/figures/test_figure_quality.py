@@ -111,15 +111,14 @@ def test_chapter4_figures_share_axes_name_the_model_and_keep_legends_off_the_dat
         assert figure_problems(fig) == []
 
 
-def _built():
-    index = REPO_DIR / "figures" / "index.csv"
-    if not index.exists():
-        pytest.skip("the pipeline has not drawn the figures here (figures/index.csv)")
-    df = pd.read_csv(index, dtype=str)
-    files = [REPO_DIR / f for f in df["file"] if (REPO_DIR / f).exists()]
-    files += sorted((REPO_DIR / "figures").glob("subjects/*.png"))
-    files += sorted((REPO_DIR / "figures").glob("uncertainty/*.png"))
-    files += sorted((REPO_DIR / "figures").glob("report/*.png"))
+def _drawn(root):
+    """The figures a pipeline build in ``root`` drew: those of its figures/index.csv that
+    exist, and the subject, uncertainty and report figures."""
+    df = pd.read_csv(root / "figures" / "index.csv", dtype=str)
+    files = [root / f for f in df["file"] if (root / f).exists()]
+    files += sorted((root / "figures").glob("subjects/*.png"))
+    files += sorted((root / "figures").glob("uncertainty/*.png"))
+    files += sorted((root / "figures").glob("report/*.png"))
     return sorted(set(files))
 
 
@@ -127,9 +126,10 @@ def _built():
 FULL_WIDTH = ("fig3_01", "fig7_02", "fig7_03", "fig7_04", "headline_fig4_36")
 
 
-def test_every_drawn_figure_is_300_dpi_and_page_wide_ones_1500_px():
-    files = _built()
-    assert files
+def test_every_drawn_figure_is_300_dpi_and_page_wide_ones_1500_px(reduced_build):
+    """Every figure of the session's reduced pipeline build."""
+    files = _drawn(reduced_build)
+    assert len(files) >= 30  # ci.yaml's 16 figures per model and their overlays, and more
     for png in files:
         with Image.open(png) as im:
             assert im.info.get("dpi", (0, 0))[0] >= MIN_DPI, f"{png}: {im.info.get('dpi')}"
@@ -138,13 +138,21 @@ def test_every_drawn_figure_is_300_dpi_and_page_wide_ones_1500_px():
 
 
 def test_every_drawn_figure_uses_the_style_font_and_words_not_code():
-    """The vector copies: only the style's serif font embedded, no code name in any text."""
+    """The vector copies: only the style's serif font embedded, no code name in any text.
+
+    Only a build whose ``figures.formats`` holds pdf draws them (config/full.yaml); the
+    session's reduced build (config/ci.yaml) and the default build draw PNG only, so this
+    reads a build in this checkout."""
     import pdfplumber
 
-    files = [p.with_suffix(".pdf") for p in _built() if p.with_suffix(".pdf").exists()]
+    built = (REPO_DIR / "figures" / "index.csv").exists()
+    files = [p.with_suffix(".pdf") for p in (_drawn(REPO_DIR) if built else [])
+             if p.with_suffix(".pdf").exists()]
     if not files:
-        pytest.skip("no PDF copies drawn here: the default figures.formats is [png] "
-                    "(snakemake -j2 --configfile config/full.yaml draws them)")
+        pytest.skip("needs the figures' PDF copies in this checkout, which only a build "
+                    "with figures.formats [png, pdf] draws: snakemake -j2 --configfile "
+                    "config/full.yaml (the default and the reduced config/ci.yaml builds "
+                    "draw PNG only)")
     for pdf in files:
         data = pdf.read_bytes()
         fonts = set(re.findall(rb"/BaseFont /(?:[A-Z]{6}\+)?([A-Za-z-]+)", data))

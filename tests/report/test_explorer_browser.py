@@ -27,7 +27,6 @@ from tests.browser import chrome
 
 pytestmark = pytest.mark.browser
 
-HTML = REPO_DIR / "report" / "_build" / "html"
 SHOTS = REPO_DIR / "results" / "report"
 MODELS = ("consistent", "printed")
 
@@ -135,16 +134,18 @@ def check_against_tables(page, tables, rpm, accel, saddle, angle, model):
         assert page["linkage"]["y"][k] == pytest.approx(row[f"{p}_y_m"].iloc[0], nan_ok=True)
 
 
-def test_built_report_explorer_moves_with_the_tables(driver, capsys):
-    page = HTML / "explorer.html"
-    if not page.exists():
-        pytest.skip(f"{page} not built (snakemake -j2 report)")
+def test_built_report_explorer_moves_with_the_tables(driver, capsys, reduced_build):
+    """The explorer page of the session's reduced pipeline build (config/ci.yaml) shows
+    that build's tables."""
+    html = reduced_build / "report" / "_build" / "html"
+    page = html / "explorer.html"
     tables = {
-        "profiles": {m: pd.read_csv(REPO_DIR / f"results/sweeps/{m}/profiles.csv")
+        "profiles": {m: pd.read_csv(reduced_build / f"results/sweeps/{m}/profiles.csv")
                      for m in MODELS},
-        "averages": {m: pd.read_csv(REPO_DIR / f"results/sweeps/{m}/averages.csv")
+        "averages": {m: pd.read_csv(reduced_build / f"results/sweeps/{m}/averages.csv")
                      for m in MODELS},
-        "poses": {m: pd.read_csv(REPO_DIR / f"results/explore/{m}/poses.csv") for m in MODELS},
+        "poses": {m: pd.read_csv(reduced_build / f"results/explore/{m}/poses.csv")
+                  for m in MODELS},
     }
     from selenium.webdriver.common.by import By
 
@@ -197,7 +198,7 @@ def test_built_report_explorer_moves_with_the_tables(driver, capsys):
     with capsys.disabled():
         print(f"\nexplorer redraw after a control move [ms]: median {np.median(times):.1f}, "
               f"max {np.max(times):.1f} over {len(times)} moves; page "
-              f"{(HTML / '_static/results/explore/explorer.html').stat().st_size / 1e6:.2f} MB")
+              f"{(html / '_static/results/explore/explorer.html').stat().st_size / 1e6:.2f} MB")
 
 
 def test_unreachable_height_shows_its_message(driver, tmp_path):

@@ -613,11 +613,10 @@ def test_prose_reads_as_prose_on_every_page(built):
     assert _prose_problems(made["html"].parent) == []
 
 
-def test_prose_of_the_built_report():
-    """The same on the report the pipeline built in this checkout (skipped without one)."""
-    html = REPO_DIR / "report" / "_build" / "html"
-    if not (html / "index.html").exists():
-        pytest.skip(f"{html} not built (snakemake -j2 report)")
+def test_prose_of_the_built_report(reduced_build):
+    """The same on the report of the session's reduced pipeline build (config/ci.yaml)."""
+    html = reduced_build / "report" / "_build" / "html"
+    assert (html / "index.html").exists()
     found = _prose_problems(html)
     assert found == [], f"{len(found)} problems, first: " + "\n".join(found[:15])
 
@@ -638,20 +637,17 @@ def test_prose_check_finds_what_it_should():
     assert problems(good) == []
 
 
-def test_every_registered_png_of_the_build_is_at_least_1000_px_wide():
-    """Every figure the pipeline drew in this checkout (figures/index.csv) is at least
-    1,000 px wide, so that it stays sharp at the report's column width (skipped when the
-    figures are not built)."""
+def test_every_registered_png_of_the_build_is_at_least_1000_px_wide(reduced_build):
+    """Every figure the session's reduced pipeline build drew (its figures/index.csv) is
+    at least 1,000 px wide, so that it stays sharp at the report's column width."""
     from PIL import Image
 
-    index = REPO_DIR / "figures" / "index.csv"
-    if not index.exists():
-        pytest.skip(f"{index} not built (snakemake -j2)")
+    index = reduced_build / "figures" / "index.csv"
     with index.open(newline="", encoding="utf-8") as fh:
-        files = [REPO_DIR / r["file"] for r in csv.DictReader(fh)
+        files = [reduced_build / r["file"] for r in csv.DictReader(fh)
                  if r["file"].endswith(".png")]
     drawn = [f for f in files if f.exists()]
     assert drawn, "figures/index.csv lists no drawn PNG"
-    narrow = {f.relative_to(REPO_DIR).as_posix(): Image.open(f).size[0] for f in drawn
+    narrow = {f.relative_to(reduced_build).as_posix(): Image.open(f).size[0] for f in drawn
               if Image.open(f).size[0] < 1000}
     assert narrow == {}

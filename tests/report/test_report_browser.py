@@ -123,11 +123,9 @@ def test_first_screen_shows_the_verdict_and_the_headline_figure(driver, html_dir
     assert (SHOTS / "first_screen_fixture.png").stat().st_size > 10_000
 
 
-def test_first_screen_of_the_built_report(driver):
-    """The report the pipeline built in this checkout (skipped when there is none)."""
-    index = REPO_DIR / "report" / "_build" / "html" / "index.html"
-    if not index.exists():
-        pytest.skip(f"{index} not built (snakemake -j2 report)")
+def test_first_screen_of_the_built_report(driver, reduced_build):
+    """The report of the session's reduced pipeline build (config/ci.yaml)."""
+    index = reduced_build / "report" / "_build" / "html" / "index.html"
     info = _first_screen(driver, index, SHOTS / "first_screen.png")
     _assert_first_screen(info, str(index))
 
@@ -179,11 +177,10 @@ def test_no_page_overflows_its_main_column(driver, html_dir):
     assert _overflowing_pages(driver, html_dir) == {}
 
 
-def test_no_page_of_the_built_report_overflows(driver):
-    """The same on the report the pipeline built in this checkout (skipped without one)."""
-    html = REPO_DIR / "report" / "_build" / "html"
-    if not (html / "index.html").exists():
-        pytest.skip(f"{html} not built (snakemake -j2 report)")
+def test_no_page_of_the_built_report_overflows(driver, reduced_build):
+    """The same on the report of the session's reduced pipeline build (config/ci.yaml)."""
+    html = reduced_build / "report" / "_build" / "html"
+    assert (html / "index.html").exists()
     assert _overflowing_pages(driver, html) == {}
 
 
