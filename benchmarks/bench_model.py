@@ -9,7 +9,9 @@ call and 10^6 conditions in chunks (``--chunk``, bounded memory), each case in a
 process so that its peak resident memory is its own. Conditions are drawn (seeded) from the
 thesis ranges: 5-130 rpm, 0-5 m/s^2, 72-80 % saddle (reachable under both models),
 friction 0-0.05. Times are the minimum of ``--repeat`` calls (the machine is shared), after
-one warm-up call (numba's compile or cache load, reported separately as ``first_call_s``).
+one warm-up call (numba's compile or cache load, reported separately as ``first_call_s``);
+the best repeat's CPU time is split into user time (the arithmetic) and system time (mostly
+the page faults of fresh output arrays, which vary with the machine's memory state).
 Prints one JSON document with every case and the numpy/numba ratios.
 """
 
@@ -67,6 +69,7 @@ def case(engine, model, n, chunk, repeat):
     best = best_cpu = np.inf
     for _ in range(repeat):
         rng = np.random.default_rng(0)
+        r0 = resource.getrusage(resource.RUSAGE_SELF)
         t0, c0 = time.perf_counter(), time.process_time()
         for start in range(0, n, chunk):
             res = call(*conditions(min(chunk, n - start), rng), model=model,
@@ -75,12 +78,18 @@ def case(engine, model, n, chunk, repeat):
                 np.nansum(res.mean_abs("knee"))  # keep only a reduction
             del res
         best = min(best, time.perf_counter() - t0)
-        best_cpu = min(best_cpu, time.process_time() - c0)
+        cpu = time.process_time() - c0
+        if cpu < best_cpu:  # split of the best repeat: user (arithmetic) and system (page
+            r1 = resource.getrusage(resource.RUSAGE_SELF)  # faults of the output arrays)
+            user, system = r1.ru_utime - r0.ru_utime, r1.ru_stime - r0.ru_stime
+        best_cpu = min(best_cpu, cpu)
     # CPU time of all the process's threads: on a shared machine the steadier figure.
     return {"engine": engine, "model": model, "conditions": n, "points": n * 72,
             "chunk": min(chunk, n), "import_s": import_s, "first_call_s": first,
             "seconds": best, "ns_per_point": 1e9 * best / (n * 72),
             "cpu_seconds": best_cpu, "cpu_ns_per_point": 1e9 * best_cpu / (n * 72),
+            "user_ns_per_point": 1e9 * user / (n * 72),
+            "system_ns_per_point": 1e9 * system / (n * 72),
             "peak_rss_MB": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0}
 
 

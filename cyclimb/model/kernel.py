@@ -69,14 +69,24 @@ def parameter_matrix(p: dict, N: int) -> np.ndarray:
     return P
 
 
+def _by_parameter(P) -> np.ndarray:
+    """The parameter matrix as the compiled functions take it: (len(PARAMS), N), C order.
+
+    A view of :func:`parameter_matrix`'s column-major matrix. One memory layout for every
+    N (an (N, 22) column-major matrix is C-contiguous too when N = 1, so numba would type
+    it differently from N > 1), so each compiled function has one specialisation.
+    """
+    return np.ascontiguousarray(P.T)
+
+
 def closes(model: str, opts, q1, P) -> np.ndarray:
     """Boolean (N, n): True where the linkage closes (as :func:`cyclimb.model.reach.closes`)."""
     sq, cq = np.sin(q1), np.cos(q1)
     ok = np.empty((P.shape[0], len(q1)), dtype=np.bool_)
     if model == "consistent":
-        _closes_consistent(sq, cq, P, opts.foot_reference == "vertical", ok)
+        _closes_consistent(sq, cq, _by_parameter(P), opts.foot_reference == "vertical", ok)
     else:
-        _closes_printed(sq, cq, P, opts.quadratic_constant == "eq3.40", ok)
+        _closes_printed(sq, cq, _by_parameter(P), opts.quadratic_constant == "eq3.40", ok)
     return ok
 
 
@@ -118,11 +128,12 @@ def moments(model: str, opts, q1, P, keep, *, reduce=None, parallel=False) -> np
             raise ValueError(f"pedal_load={opts.pedal_load!r} is not allowed; "
                              "choose tangential or propulsive")
         run = _run_consistent_parallel if parallel else _run_consistent
-        run(sq, cq, P, keep, opts.foot_reference == "vertical", knee_sign,
+        run(sq, cq, _by_parameter(P), keep, opts.foot_reference == "vertical", knee_sign,
             opts.pedal_load == "tangential", travel_sign, mode, out)
     else:
         run = _run_printed_parallel if parallel else _run_printed
-        run(sq, cq, P, keep, knee_sign, opts.quadratic_constant == "eq3.40", mode, out)
+        run(sq, cq, _by_parameter(P), keep, knee_sign, opts.quadratic_constant == "eq3.40",
+            mode, out)
     if mode == 1:
         return out[:, 0]
     if mode == 2:
@@ -141,9 +152,9 @@ def _foot(s, k, vertical):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _closes_consistent(sq, cq, P, vertical, ok):
-    for i in range(P.shape[0]):
-        l_y, l_c, l_f, l_s, l_t, l_x = P[i, 4], P[i, 6], P[i, 7], P[i, 8], P[i, 9], P[i, 10]
+def _closes_consistent(sq, cq, Q, vertical, ok):
+    for i in range(Q.shape[1]):
+        l_y, l_c, l_f, l_s, l_t, l_x = Q[4, i], Q[6, i], Q[7, i], Q[8, i], Q[9, i], Q[10, i]
         k = l_c / l_f
         hi = (l_s + l_t) * (1 - MARGIN)
         lo = abs(l_s - l_t) * (1 + MARGIN)
@@ -172,9 +183,9 @@ def _printed_terms(s, c, l_y, l_c, l_f, l_s, l_t, l_x, eq340):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _closes_printed(sq, cq, P, eq340, ok):
-    for i in range(P.shape[0]):
-        l_y, l_c, l_f, l_s, l_t, l_x = P[i, 4], P[i, 6], P[i, 7], P[i, 8], P[i, 9], P[i, 10]
+def _closes_printed(sq, cq, Q, eq340, ok):
+    for i in range(Q.shape[1]):
+        l_y, l_c, l_f, l_s, l_t, l_x = Q[4, i], Q[6, i], Q[7, i], Q[8, i], Q[9, i], Q[10, i]
         row = ok[i]
         for j in range(sq.shape[0]):
             _, _, A, B, _, disc = _printed_terms(sq[j], cq[j], l_y, l_c, l_f, l_s, l_t, l_x,
@@ -184,11 +195,11 @@ def _closes_printed(sq, cq, P, eq340, ok):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _row(P, i):
+def _row(Q, i):
     """Parameters of condition ``i`` as a tuple, in the order of :data:`PARAMS`."""
-    return (P[i, 0], P[i, 1], P[i, 2], P[i, 3], P[i, 4], P[i, 5], P[i, 6], P[i, 7], P[i, 8],
-            P[i, 9], P[i, 10], P[i, 11], P[i, 12], P[i, 13], P[i, 14], P[i, 15], P[i, 16],
-            P[i, 17], P[i, 18], P[i, 19], P[i, 20], P[i, 21])
+    return (Q[0, i], Q[1, i], Q[2, i], Q[3, i], Q[4, i], Q[5, i], Q[6, i], Q[7, i], Q[8, i],
+            Q[9, i], Q[10, i], Q[11, i], Q[12, i], Q[13, i], Q[14, i], Q[15, i], Q[16, i],
+            Q[17, i], Q[18, i], Q[19, i], Q[20, i], Q[21, i])
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -356,16 +367,16 @@ def _consistent_point(s, c, p, vertical, knee_sign, tangential, travel_sign):
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _chunk_consistent(sq, cq, P, keep, vertical, knee_sign, tangential, travel_sign, mode,
+def _chunk_consistent(sq, cq, Q, keep, vertical, knee_sign, tangential, travel_sign, mode,
                       out, t):
     """Conditions t*CHUNK .. (t+1)*CHUNK of the consistent model into ``out``."""
     n = sq.shape[0]
     buf = np.empty((3, n if mode == 2 else 0))
-    for i in range(t * CHUNK, min(P.shape[0], (t + 1) * CHUNK)):
+    for i in range(t * CHUNK, min(Q.shape[1], (t + 1) * CHUNK)):
         if not keep[i]:
             _nan_condition(out, i)
             continue
-        p = _row(P, i)
+        p = _row(Q, i)
         if mode == 0:
             w = _field_rows(out, i)
             for j in range(n):
@@ -381,17 +392,17 @@ def _chunk_consistent(sq, cq, P, keep, vertical, knee_sign, tangential, travel_s
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _run_consistent(sq, cq, P, keep, vertical, knee_sign, tangential, travel_sign, mode, out):
-    for t in range(-(-P.shape[0] // CHUNK)):
-        _chunk_consistent(sq, cq, P, keep, vertical, knee_sign, tangential, travel_sign, mode,
+def _run_consistent(sq, cq, Q, keep, vertical, knee_sign, tangential, travel_sign, mode, out):
+    for t in range(-(-Q.shape[1] // CHUNK)):
+        _chunk_consistent(sq, cq, Q, keep, vertical, knee_sign, tangential, travel_sign, mode,
                           out, t)
 
 
 @njit(cache=True, nogil=True, error_model="numpy", parallel=True)
-def _run_consistent_parallel(sq, cq, P, keep, vertical, knee_sign, tangential, travel_sign,
+def _run_consistent_parallel(sq, cq, Q, keep, vertical, knee_sign, tangential, travel_sign,
                              mode, out):
-    for t in prange(-(-P.shape[0] // CHUNK)):
-        _chunk_consistent(sq, cq, P, keep, vertical, knee_sign, tangential, travel_sign, mode,
+    for t in prange(-(-Q.shape[1] // CHUNK)):
+        _chunk_consistent(sq, cq, Q, keep, vertical, knee_sign, tangential, travel_sign, mode,
                           out, t)
 
 
@@ -465,15 +476,15 @@ def _printed_point(s, c, p, knee_sign, eq340):
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _chunk_printed(sq, cq, P, keep, knee_sign, eq340, mode, out, t):
+def _chunk_printed(sq, cq, Q, keep, knee_sign, eq340, mode, out, t):
     """Conditions t*CHUNK .. (t+1)*CHUNK of the printed model into ``out``."""
     n = sq.shape[0]
     buf = np.empty((3, n if mode == 2 else 0))
-    for i in range(t * CHUNK, min(P.shape[0], (t + 1) * CHUNK)):
+    for i in range(t * CHUNK, min(Q.shape[1], (t + 1) * CHUNK)):
         if not keep[i]:
             _nan_condition(out, i)
             continue
-        p = _row(P, i)
+        p = _row(Q, i)
         if mode == 0:
             w = _field_rows(out, i)
             for j in range(n):
@@ -487,12 +498,12 @@ def _chunk_printed(sq, cq, P, keep, knee_sign, eq340, mode, out, t):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _run_printed(sq, cq, P, keep, knee_sign, eq340, mode, out):
-    for t in range(-(-P.shape[0] // CHUNK)):
-        _chunk_printed(sq, cq, P, keep, knee_sign, eq340, mode, out, t)
+def _run_printed(sq, cq, Q, keep, knee_sign, eq340, mode, out):
+    for t in range(-(-Q.shape[1] // CHUNK)):
+        _chunk_printed(sq, cq, Q, keep, knee_sign, eq340, mode, out, t)
 
 
 @njit(cache=True, nogil=True, error_model="numpy", parallel=True)
-def _run_printed_parallel(sq, cq, P, keep, knee_sign, eq340, mode, out):
-    for t in prange(-(-P.shape[0] // CHUNK)):
-        _chunk_printed(sq, cq, P, keep, knee_sign, eq340, mode, out, t)
+def _run_printed_parallel(sq, cq, Q, keep, knee_sign, eq340, mode, out):
+    for t in prange(-(-Q.shape[1] // CHUNK)):
+        _chunk_printed(sq, cq, Q, keep, knee_sign, eq340, mode, out, t)

@@ -226,3 +226,19 @@ def test_unknown_reduction_names_the_choices():
     with pytest.raises(ValueError,
                        match=r"reduce='median' is not allowed; choose total or mean_abs"):
         solve_reduced(reduce="median")
+
+
+def test_each_compiled_kernel_function_has_one_specialisation_for_any_condition_count():
+    # One condition and many, every output mode and both models: numba compiles (and a
+    # fresh clone's cache holds) one machine-code version of each function, not one per
+    # memory layout of the parameter matrix.
+    from cyclimb.model import kernel
+
+    for model in ("consistent", "printed"):
+        for rpm in (64.0, [20.0, 64.0, 110.0]):
+            solve(rpm, saddle_pct=75.0, model=model, parallel=False)
+            for reduce in ("total", "mean_abs"):
+                solve_reduced(rpm, saddle_pct=75.0, model=model, reduce=reduce, parallel=False)
+    for f in (kernel._closes_consistent, kernel._closes_printed, kernel._run_consistent,
+              kernel._run_printed):
+        assert len(f.signatures) == 1, (f.__name__, f.signatures)
