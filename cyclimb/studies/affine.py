@@ -18,6 +18,8 @@ this makes none.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -94,6 +96,117 @@ def _mean_abs_affine(M0, dM, coef, out):
                 res[j] += abs(a + coef[j] * b)
         for j in range(C):
             out[i, j] = res[j] / A
+
+
+#: Relative bound used for the rounding error of a computed average (about 100 times the
+#: worst case of summing 128 terms in any order: (128 + 4) * 2^-53 = 1.5e-14).
+_ROUND = 1e-12
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _mean_abs(m0, dm, c, A):
+    return _pairwise_abs_sum(m0, dm, c, A) / A
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _first_upward_crossings(M0r, dMr, M0s, dMs, coef, first, d0, d1):
+    """:func:`first_upward_crossings` for 1 <= A <= 128 (see there)."""
+    K, n, A = M0s.shape
+    C = coef.shape[0]
+    span = abs(coef[C - 1] - coef[0]) if C else 0.0
+    cmax = max(abs(coef[0]), abs(coef[C - 1])) if C else 0.0
+    for k in range(K):
+        for i in range(n):
+            first[k, i] = -1
+            m0, dm, r0, dr = M0s[k, i], dMs[k, i], M0r[i], dMr[i]
+            L = 0.0  # mean |dM| of both: d(c) changes by at most L |dc| (exactly)
+            S = 0.0  # mean |M0| of both
+            for t in range(A):
+                L += abs(dm[t]) + abs(dr[t])
+                S += abs(m0[t]) + abs(r0[t])
+            if math.isnan(L + S):  # a NaN term: every average is NaN, d never crosses
+                continue
+            finite = math.isfinite(L + S)  # else an infinite term: evaluate every offset
+            L = L / A * (1.0 + _ROUND)
+            # bound of |computed d - exact d| at any offset of the grid, four times over
+            err = 4.0 * _ROUND * (S / A + cmax * L) + 1e-300
+            j = 0
+            dj = _mean_abs(m0, dm, coef[0], A) - _mean_abs(r0, dr, coef[0], A)
+            while j < C - 1:
+                # offsets within reach of dj keep its sign: |d(c) - dj| < |dj| there
+                jn = j + 1
+                if finite and L * span > 0.0:
+                    reach = (abs(dj) - err) / L * (1.0 - _ROUND)
+                    while jn < C and abs(coef[jn] - coef[j]) < reach:
+                        jn += 1
+                    jn = max(j + 1, jn - 1)  # the last offset known to keep the sign
+                elif finite and abs(dj) > err:  # d does not vary over the grid
+                    break
+                if jn > j + 1:
+                    # coef[j + 1 .. jn] keep dj's sign: no crossing starts before jn
+                    j = jn
+                    dj = _mean_abs(m0, dm, coef[j], A) - _mean_abs(r0, dr, coef[j], A)
+                    continue
+                dn = _mean_abs(m0, dm, coef[j + 1], A) - _mean_abs(r0, dr, coef[j + 1], A)
+                if dj < 0 and dn >= 0:
+                    first[k, i], d0[k, i], d1[k, i] = j, dj, dn
+                    break
+                j, dj = j + 1, dn
+
+
+def first_upward_crossings(M0r, dMr, M0s, dMs, coef):
+    """Where each family's average first rises through the reference's, over a grid.
+
+    Parameters
+    ----------
+    M0r, dMr : array_like, shape (n, A)
+        Reference moment and its rate (see the module glossary).
+    M0s, dMs : array_like, shape (K, n, A)
+        K other families of moments and rates.
+    coef : array_like, shape (C,)
+        Offsets, in the order searched (monotonic).
+
+    Returns
+    -------
+    first : ndarray of int, shape (K, n)
+        First j with d[j] < 0 and d[j + 1] >= 0, where d = ``mean_abs_affine(M0s[k],
+        dMs[k], coef) - mean_abs_affine(M0r, dMr, coef)`` (NaN compares false); -1 if none.
+    d0, d1 : ndarray, shape (K, n)
+        d[j] and d[j + 1] there, bit for bit (0 where ``first`` is -1).
+
+    Notes
+    -----
+    d is evaluated exactly (the averages' own operations) only where its sign could change:
+    each average changes by at most mean|dM| per unit offset, so from a computed d[j] the
+    offsets closer than |d[j]| / (mean|dM_k| + mean|dM_ref|) keep its sign (with a margin of
+    about 100 times the worst rounding error of the averages). A NaN input makes every
+    average NaN (no crossing); with an infinite one every offset is evaluated. A family far
+    from the reference costs two averages instead of a grid of them; the index and the
+    values found are those of the full grid.
+    """
+    M0r, dMr, M0s, dMs, coef = (np.ascontiguousarray(v, dtype=float)
+                                for v in (M0r, dMr, M0s, dMs, coef))
+    if M0s.ndim != 3 or M0r.shape != M0s.shape[1:] or dMr.shape != M0r.shape or (
+            dMs.shape != M0s.shape or coef.ndim != 1):
+        raise ValueError(f"M0r, dMr must be (n, A), M0s, dMs (K, n, A) and coef (C,); got "
+                         f"{M0r.shape}, {dMr.shape}, {M0s.shape}, {dMs.shape}, {coef.shape}")
+    K, n, A = M0s.shape
+    first = np.full((K, n), -1, dtype=np.int64)
+    d0, d1 = np.zeros((K, n)), np.zeros((K, n))
+    if A > _PW_BLOCK:  # numpy's recursive halves: every average, as mean_abs_affine
+        ref = mean_abs_affine(M0r, dMr, coef)
+        for k in range(K):
+            d = mean_abs_affine(M0s[k], dMs[k], coef) - ref
+            up = (d[:, :-1] < 0) & (d[:, 1:] >= 0)
+            has = up.any(axis=1)
+            j = np.argmax(up, axis=1)
+            r = np.arange(n)[has]
+            first[k, has] = j[has]
+            d0[k, has], d1[k, has] = d[r, j[has]], d[r, j[has] + 1]
+        return first, d0, d1
+    if A and coef.shape[0] > 1:
+        _first_upward_crossings(M0r, dMr, M0s, dMs, coef, first, d0, d1)
+    return first, d0, d1
 
 
 def mean_abs_affine(M0, dM, coef) -> np.ndarray:

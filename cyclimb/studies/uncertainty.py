@@ -405,13 +405,11 @@ def _averages(M0, dM, coef):
     return affine.mean_abs_affine(M0, dM, coef)
 
 
-def _first_upward_crossing(grid, d):
-    """First grid value where ``d`` goes from < 0 to >= 0 (linear interpolation); NaN if none."""
-    up = (d[:, :-1] < 0) & (d[:, 1:] >= 0)
-    has = up.any(axis=1)
-    i = np.argmax(up, axis=1)
-    r = np.arange(len(d))
-    d0, d1 = d[r, i], d[r, i + 1]
+def _first_upward_crossing(grid, first, d0, d1):
+    """Grid value where a difference d first goes from d0 < 0 at ``grid[first]`` to d1 >= 0
+    at the next grid value (linear interpolation); NaN where ``first`` is -1 (none)."""
+    has = first >= 0
+    i = np.where(has, first, 0)
     x = grid[i] + (grid[i + 1] - grid[i]) * d0 / np.where(has, d0 - d1, 1.0)
     return np.where(has, x, np.nan)
 
@@ -428,19 +426,24 @@ def _cadence_family(M, cond: Conditions, a1: float, tag: str, *, crossings=True,
     """
     w1, w2 = rpm_to_rad_s(cond.claim_rpm) ** 2, rpm_to_rad_s(cond.rpm[-1]) ** 2
     w = rpm_to_rad_s(cond.rpm) ** 2
-    out, avg_rpm, avg_acc, slope_w = {}, {}, {}, {}
+    out, avg_acc, slope_w = {}, {}, {}
     for j, name in enumerate(("ankle", "knee", "hip")):
         base = M[j, :, 0]
         Mw, Mx = (M[j, :, 1] - base) / (w2 - w1), (M[j, :, 2] - base) / a1
         slope_w[name] = (base, Mw)
-        if crossings:
-            avg_rpm[name] = _averages(base, Mw, w - w1)
         avg_acc[name] = _averages(base, Mx, cond.accel - cond.cadence_accel)
         out[f"{name}_mean_abs_Nm_{tag}"] = np.mean(np.abs(base), axis=-1)
-    for name, claimed in zip(("knee", "hip"), cond.claimed_crossing_rpm, strict=True):
+    if crossings:
+        # knee and hip averages against the ankle's over the cadence grid: the first upward
+        # crossing of the grid's averages, each evaluated only where its sign could change
+        first, d0, d1 = affine.first_upward_crossings(
+            *slope_w["ankle"], np.stack([slope_w["knee"][0], slope_w["hip"][0]]),
+            np.stack([slope_w["knee"][1], slope_w["hip"][1]]), w - w1)
+    for k, (name, claimed) in enumerate(zip(("knee", "hip"), cond.claimed_crossing_rpm,
+                                            strict=True)):
         if crossings:
-            d = avg_rpm[name] - avg_rpm["ankle"]
-            out[f"{name}_crossing_rpm_{tag}"] = _first_upward_crossing(cond.rpm, d)
+            out[f"{name}_crossing_rpm_{tag}"] = _first_upward_crossing(cond.rpm, first[k],
+                                                                       d0[k], d1[k])
         if at_claims:
             dw = np.array([rpm_to_rad_s(claimed) ** 2 - w1])
             gap = (_averages(*slope_w[name], dw) - _averages(*slope_w["ankle"], dw))[:, 0]
