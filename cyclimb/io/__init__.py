@@ -4,6 +4,8 @@ Modules
 -------
 - :mod:`~cyclimb.io.files`: ``data/`` tables (Table 4.1, eqs 3.113-3.116, anthropometry),
   sha256, write-then-rename (:func:`atomic_path`) and tidy CSV output.
+- :mod:`~cyclimb.io.csv_text`: the CSV text of a tidy table, pandas's ``to_csv`` bytes
+  written column by column.
 - :mod:`~cyclimb.io.external`: the measured pedalling data, fetched from their pinned
   public addresses (or a local mirror) with sha256 checks.
 - :mod:`~cyclimb.io.published_values`: ``data/published_values.csv``, the one reader of

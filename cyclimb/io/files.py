@@ -266,7 +266,14 @@ def write_csv(df: pd.DataFrame, path: str | os.PathLike, *,
 
     ``float_format``: ``None`` writes each float at full precision (the shortest text that
     reads back the same number). ``parents``: create a missing parent folder (pipeline
-    tables); see :func:`atomic_path`.
+    tables); see :func:`atomic_path`. The bytes are pandas's ``to_csv``'s; most tables are
+    written column by column (:func:`cyclimb.io.csv_text.write_rows`, several times
+    faster).
     """
+    from cyclimb.io.csv_text import write_rows
+
     with atomic_path(path, parents=parents) as tmp:
-        df.to_csv(tmp, index=False, float_format=float_format, lineterminator="\n")
+        with open(tmp, "w", encoding="utf-8", newline="") as fh:
+            written = write_rows(df, fh, float_format=float_format)
+        if not written:  # a table the column writer does not take: pandas writes it
+            df.to_csv(tmp, index=False, float_format=float_format, lineterminator="\n")
