@@ -132,11 +132,26 @@ def averages(df: pd.DataFrame) -> pd.DataFrame:
     if "saddle_computed_pct" in df:
         keys.insert(keys.index("saddle_pct") + 1, "saddle_computed_pct")
     abs_cols = {f"{j}_mean_abs_Nm": df[f"{j}_Nm"].abs() for j in JOINTS}
-    out = df[keys].assign(**abs_cols).groupby(keys, sort=True, dropna=False).mean()
+    # a text key with one value in the whole table (one sweep's model and options) does
+    # not split or order the groups: it is put back after grouping by the others (hashing
+    # its text for every row is most of the grouping's time)
+    fixed = {k: df[k].iloc[0] for k in keys if _one_text(df[k])}
+    varying = [k for k in keys if k not in fixed]
+    out = df[varying].assign(**abs_cols).groupby(varying, sort=True, dropna=False).mean()
     out = out.reset_index()
+    for k, value in fixed.items():
+        out.insert(keys.index(k), k, pd.Series([value] * len(out), dtype=df[k].dtype))
     for j in JOINTS:  # a NaN anywhere in the revolution makes the average undefined
         out.loc[~out["reachable"], f"{j}_mean_abs_Nm"] = np.nan
     return out
+
+
+def _one_text(column: pd.Series) -> bool:
+    """Whether ``column`` holds text and one value (no missing values) in every row."""
+    if column.dtype.kind not in "OT" or len(column) == 0:
+        return False
+    first = column.iloc[0]
+    return isinstance(first, str) and bool((column.to_numpy(dtype=object) == first).all())
 
 
 def friction_table(*, mu, accel, rider=None, bike=None) -> pd.DataFrame:

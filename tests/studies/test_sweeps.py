@@ -62,3 +62,28 @@ def test_a_computed_height_stands_for_one_thesis_height_only():
     got = sweeps.substitutes("consistent", [72.0, 75.0],
                              options=Options(foot_reference="horizontal"))
     assert got[0] == 72.0 and np.isnan(got[1])
+
+
+def _grouped_by_every_key(df):
+    """The averages grouped by every key column, the text columns included."""
+    keys = ["model", "options", "saddle_definition", "cadence_rpm", "accel_m_s2", "saddle_pct",
+            "saddle_computed_pct", "friction_coeff", "reachable"]
+    cols = {f"{j}_mean_abs_Nm": df[f"{j}_Nm"].abs() for j in ("ankle", "knee", "hip")}
+    out = df[keys].assign(**cols).groupby(keys, sort=True, dropna=False).mean().reset_index()
+    for j in ("ankle", "knee", "hip"):
+        out.loc[~out["reachable"], f"{j}_mean_abs_Nm"] = np.nan
+    return out
+
+
+@pytest.mark.parametrize("tables", ["one sweep", "two models stacked"])
+def test_averages_equal_grouping_by_every_key_bit_for_bit(tables):
+    import pandas as pd
+
+    kw = dict(rpm=[5.0, 64.0, 130.0], accel=[0.0, 5.0], saddle_pct=[72.0, 100.0],
+              substitute=True)
+    df = sweeps.sweep("consistent", **kw)
+    if tables != "one sweep":  # the text keys then take two values and split the groups
+        df = pd.concat([sweeps.sweep("printed", **kw), df], ignore_index=True)
+    got, want = sweeps.averages(df), _grouped_by_every_key(df)
+    pd.testing.assert_frame_equal(got, want, check_exact=True)
+    assert len(got) == (12 if tables == "one sweep" else 24)
