@@ -20,6 +20,14 @@ EXTENSIONS = ["myst_nb", "jupyter_book", "sphinx_comments", "sphinx_external_toc
               "sphinx_design", "sphinx_book_theme", "cyclimb.report.maths"]
 
 
+#: The Jupyter Book command line, run in a child process. jsonschema is imported first
+#: without its optional rfc3987-syntax "iri" checker (:mod:`cyclimb.io.json_schema`:
+#: about 1.4 CPU-s of grammar compiling at import); the book's configuration is checked
+#: against a schema all the same.
+BOOK_MAIN = ("from cyclimb.io.json_schema import import_jsonschema; import_jsonschema(); "
+             "from jupyter_book.cli.main import main; main()")
+
+
 def book_config(meta: dict) -> dict:
     return {
         "title": meta["title"], "author": "cyclimb", "copyright": "",
@@ -48,8 +56,8 @@ def book_config(meta: dict) -> dict:
 
 def jupyter_book(src: Path, out_dir: Path, *, strict: bool = True) -> Path:
     """``jupyter-book build src --path-output out_dir``; returns the HTML index."""
-    cmd = [sys.executable, "-c", "from jupyter_book.cli.main import main; main()",
-           "build", str(src), "--path-output", str(out_dir), "--builder", "html"]
+    cmd = [sys.executable, "-c", BOOK_MAIN, "build", str(src), "--path-output", str(out_dir),
+           "--builder", "html"]
     if strict:
         cmd += ["-W", "-n", "--keep-going"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
