@@ -6,6 +6,8 @@ them, and for the claims about the crank-speed figures each saddle height tried 
 first is the default). The row marked ``default_reading`` is the verdict of record
 (:func:`claim_verdicts`); the other readings whose verdict differs from it are listed
 apart (:func:`differing_readings`), so a reader sees where a reading changes the verdict.
+The claims step writes both (``results/claims/verdicts.csv`` and
+``differing_readings.csv``, :func:`verdict_tables`); the report reads them.
 """
 
 from __future__ import annotations
@@ -73,3 +75,9 @@ def differing_readings(results: pd.DataFrame) -> pd.DataFrame:
                          "figure_saddle_pct": pd.to_numeric(r.figure_saddle_pct,
                                                             errors="coerce")})
     return pd.DataFrame(rows, columns=list(DIFFERING_COLUMNS))
+
+
+def verdict_tables(results: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(:func:`claim_verdicts`, :func:`differing_readings`) of ``results``: the tables
+    ``results/claims/verdicts.csv`` and ``results/claims/differing_readings.csv``."""
+    return claim_verdicts(results), differing_readings(results)

@@ -1,13 +1,15 @@
 """Claim verdicts as the report states them: one verdict per claim and model, in words.
 
-Which verdict is of record is evidence (`cyclimb.evidence.claim_verdicts`): per claim and
-model the row of ``results/claims/claims_results.csv`` marked ``default_reading`` (the
-pipeline's rule, ``results/sweeps/default_rule.csv``), and apart the other readings whose
-verdict differs. The saddle height the thesis leaves unstated for its crank-speed figures
-is tried at 100 % and at 72, 75, 80 %; claims that need no saddle height have one reading
-("as stated"). This module states them: each verdict with its value in words, the height
-it was computed at (``results/report/headline_conditions.csv``), and the readings that
-give another verdict; the verdict glossary and the counts.
+Which verdict is of record is evidence (`cyclimb.evidence.claim_verdicts`), written by the
+claims step: per claim and model the row of ``results/claims/claims_results.csv`` marked
+``default_reading`` (the pipeline's rule, ``results/sweeps/default_rule.csv``) in
+``results/claims/verdicts.csv``, and apart the other readings whose verdict differs in
+``results/claims/differing_readings.csv``. The saddle height the thesis leaves unstated
+for its crank-speed figures is tried at 100 % and at 72, 75, 80 %; claims that need no
+saddle height have one reading ("as stated"). This module states them: each verdict
+with its value in words, the height it was computed at
+(``results/report/headline_conditions.csv``), and the readings that give another verdict;
+the verdict glossary and the counts.
 """
 
 from __future__ import annotations
@@ -16,12 +18,7 @@ import re
 
 import pandas as pd
 
-from cyclimb.evidence.claim_verdicts import (
-    DIFFERING_COLUMNS,
-    VERDICT_COLUMNS,
-    claim_verdicts,
-    differing_readings,
-)
+from cyclimb.evidence.claim_verdicts import DIFFERING_COLUMNS, VERDICT_COLUMNS
 from cyclimb.evidence.claims import APART, VERDICTS
 from cyclimb.figures.report_figures import saddle_words
 
@@ -103,15 +100,27 @@ def saddle_text(ctx: Context, models) -> dict[str, str]:
     return {m: saddle_words(thesis[m], computed[m]).removeprefix("saddle ") for m in models}
 
 
+#: Text columns of the verdict tables (read as text, empty where none).
+_TEXT = ("claim_id", "model", "verdict", "value", "substitution", "options")
+
+
+def _read(ctx: Context, rel: str) -> pd.DataFrame | None:
+    df = ctx.csv(rel, dtype=dict.fromkeys(_TEXT, str))
+    if df is not None:
+        text = [c for c in _TEXT if c in df]
+        df[text] = df[text].fillna("")
+    return df
+
+
 def verdict_tables(ctx: Context) -> tuple[pd.DataFrame, pd.DataFrame] | None:
-    """The claims' verdicts of record and the readings that differ from them
-    (`cyclimb.evidence.claim_verdicts`), from ``results/claims/claims_results.csv``;
-    None when the pipeline has not written it."""
-    res = ctx.csv("results/claims/claims_results.csv", dtype=str)
-    if res is None:
+    """The claims' verdicts of record and the readings that differ from them, as the
+    claims step wrote them (``results/claims/verdicts.csv``, ``differing_readings.csv``:
+    `cyclimb.evidence.claim_verdicts`); None when the pipeline has not written them."""
+    verdicts = _read(ctx, "results/claims/verdicts.csv")
+    differing = _read(ctx, "results/claims/differing_readings.csv")
+    if verdicts is None or differing is None:
         return None
-    res = res.fillna("")
-    return claim_verdicts(res), differing_readings(res)
+    return verdicts, differing
 
 
 def claim_table(ctx: Context) -> tuple[pd.DataFrame, list[str]] | None:

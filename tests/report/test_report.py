@@ -47,6 +47,19 @@ def _write(path: Path, text: str) -> None:
     path.write_text(text, encoding="utf-8")
 
 
+def _verdict_tables(root: Path) -> None:
+    """The verdict tables the claims step writes beside ``claims_results.csv``."""
+    import pandas as pd
+
+    from cyclimb import io as cio
+    from cyclimb.evidence.claim_verdicts import verdict_tables
+
+    res = pd.read_csv(root / "results/claims/claims_results.csv", dtype=str).fillna("")
+    verdicts, differing = verdict_tables(res)
+    cio.write_csv(verdicts, root / "results/claims/verdicts.csv")
+    cio.write_csv(differing, root / "results/claims/differing_readings.csv")
+
+
 def _claims_results(root: Path) -> dict:
     """Synthetic results for every claim of the real ledger: known verdict counts.
 
@@ -69,6 +82,7 @@ def _claims_results(root: Path) -> dict:
         rows.append(f"{cid},consistent,defaults; saddle_pct=72,defaults,72,False,x=3,"
                     + ("partly" if i == 0 else v80) + ",")
     _write(root / "results/claims/claims_results.csv", "\n".join(rows) + "\n")
+    _verdict_tables(root)
     return {"ids": ids, "printed": {"reproduces": 30, "does not": len(ids) - 30},
             "consistent": {"reproduces": 20, "partly": 10, "does not": len(ids) - 30}}
 

@@ -45,6 +45,8 @@ rule claim_tables:
         summary="results/claims/summary.csv",
         sensitivity="results/claims/reading_sensitivity.csv",
         diagnostic="results/claims/diagnostic.csv",
+        verdicts="results/claims/verdicts.csv",
+        differing="results/claims/differing_readings.csv",
     log:
         "logs/claim_tables.log",
     conda:

@@ -23,7 +23,9 @@ def claim_tables(settings: Mapping, inputs: Mapping, outputs: Mapping) -> None:
         (:func:`cyclimb.evidence.claims.load_tables`).
     outputs : mapping
         ``results`` (one row per claim, model and reading), ``summary``, ``sensitivity``
-        (reading sensitivity) and ``diagnostic`` (CSV paths).
+        (reading sensitivity), ``diagnostic``, ``verdicts`` (the verdict of record per
+        claim and model) and ``differing`` (the other readings whose verdict differs;
+        :mod:`cyclimb.evidence.claim_verdicts`) (CSV paths).
 
     Raises
     ------
@@ -31,7 +33,7 @@ def claim_tables(settings: Mapping, inputs: Mapping, outputs: Mapping) -> None:
         A claim the ledger marks not diagnostic fails on the grid
         (:func:`cyclimb.evidence.claims.check_marks`); nothing is written.
     """
-    from cyclimb.evidence import claims
+    from cyclimb.evidence import claim_verdicts, claims
     from cyclimb.evidence.subject_data import load_responses
 
     responses = load_responses(inputs["responses"], sha256_path=inputs["responses_sha256"])
@@ -46,3 +48,6 @@ def claim_tables(settings: Mapping, inputs: Mapping, outputs: Mapping) -> None:
     io.write_csv(claims.summary(results), outputs["summary"])
     io.write_csv(claims.reading_sensitivity(results), outputs["sensitivity"])
     io.write_csv(diagnostic, outputs["diagnostic"])
+    verdicts, differing = claim_verdicts.verdict_tables(results)
+    io.write_csv(verdicts, outputs["verdicts"])
+    io.write_csv(differing, outputs["differing"])
