@@ -209,6 +209,43 @@ def first_upward_crossings(M0r, dMr, M0s, dMs, coef):
     return first, d0, d1
 
 
+@njit(cache=True, nogil=True, error_model="numpy")
+def _mean_abs_columns(M, cols, out):
+    J, n, _, A = M.shape
+    zero = np.zeros(A)
+    for a in range(J):
+        for i in range(n):
+            for s in range(cols.shape[0]):
+                out[a, i, s] = _pairwise_abs_sum(M[a, i, cols[s]], zero, 0.0, A) / A
+
+
+def mean_abs_columns(M, cols) -> np.ndarray:
+    """Thesis averages of chosen columns: ``np.mean(np.abs(M[:, :, cols]), axis=-1)`` bit
+    for bit, without the (J, n, len(cols), A) temporaries [N m].
+
+    Parameters
+    ----------
+    M : array_like, shape (J, n, k, A)
+        Moments over the A crank angles (joints, samples, conditions).
+    cols : sequence of int
+        Conditions to average, in the order returned.
+
+    Returns
+    -------
+    ndarray, shape (J, n, len(cols))
+    """
+    M = np.ascontiguousarray(M, dtype=float)
+    cols = np.asarray(cols, dtype=np.int64)
+    if M.ndim != 4 or cols.ndim != 1 or ((cols < 0) | (cols >= M.shape[2])).any():
+        raise ValueError(f"M must be (J, n, k, A) and cols indices below k; got {M.shape}, "
+                         f"{cols.tolist()}")
+    if M.shape[3] > _PW_BLOCK:
+        return np.mean(np.abs(M[:, :, cols]), axis=-1)
+    out = np.empty(M.shape[:2] + cols.shape)
+    _mean_abs_columns(M, cols, out)
+    return out
+
+
 def mean_abs_affine(M0, dM, coef) -> np.ndarray:
     """Mean over the crank angles of |M0 + c dM| for every offset c [N m].
 

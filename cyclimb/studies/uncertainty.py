@@ -495,7 +495,7 @@ def outcomes(specs, x, cond: Conditions, *, model, cadence=True) -> dict:
     if cadence:
         out = {"reachable_cad": ok[:, 0]} | out | _cadence_family(M[:, :, 0:3], cond, a1, "cad")
     out |= _cadence_family(M[:, :, k:k + 3], cond, a1, "ref", at_claims=True)
-    avg = np.mean(np.abs(M[:, :, k:]), axis=-1)[:, :, col_of]  # (3, n, S)
+    avg = affine.mean_abs_columns(M, k + col_of)  # (3, n, S)
     ok_s = ok[:, k:][:, col_of]
     order = np.argsort(cond.saddle_pct)
     sp = np.asarray(cond.saddle_pct, float)[order]

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from cyclimb.studies.affine import first_upward_crossings, mean_abs_affine
+from cyclimb.studies.affine import first_upward_crossings, mean_abs_affine, mean_abs_columns
 
 
 @pytest.mark.parametrize("n_angles", [4, 7, 8, 13, 72, 128, 129, 360])
@@ -94,3 +94,18 @@ def test_first_upward_crossings_with_one_offset_find_none():
     M = np.ones((3, 72))
     first, _, _ = first_upward_crossings(M, M, M[None] * 0, M[None], [0.5])
     assert (first == -1).all()
+
+
+@pytest.mark.parametrize("n_angles", [4, 8, 13, 72, 128, 129])
+def test_mean_abs_columns_is_numpy_s_average_of_those_columns_bit_for_bit(n_angles):
+    rng = np.random.default_rng(4)
+    M = rng.normal(scale=50.0, size=(3, 10, 9, n_angles))
+    M[1, 2, 3] = np.nan  # an unreachable condition
+    M[0, 3, 0, 0] = -0.0
+    cols = [0, 3, 8, 3, 5]  # any order, repeats allowed
+    ref = np.mean(np.abs(M[:, :, cols]), axis=-1)
+    got = mean_abs_columns(M[:, :, :], cols)
+    np.testing.assert_array_equal(got, ref)
+    assert np.isnan(got[1, 2, [1, 3]]).all() and np.isfinite(got[0]).all()
+    with pytest.raises(ValueError, match="cols indices below k"):
+        mean_abs_columns(M, [9])
