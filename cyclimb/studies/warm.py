@@ -48,8 +48,11 @@ def warm(threads: bool = False) -> list[tuple[str, float]]:
         if threads:
             step(f"threaded kernel {model}",
                  lambda m=model: solve(64.0, 0.0, 75.0, model=m, parallel=True))
-    step("affine averages", lambda: affine.mean_abs_affine(np.ones((2, 4)), np.ones((2, 4)),
-                                                           np.ones(3)))
+    m = np.ones((2, 8))
+    step("affine averages", lambda: (
+        affine.mean_abs_affine(m, m, np.ones(3)),
+        affine.first_upward_crossings(m, m, m[None], m[None], np.arange(3.0)),
+        affine.mean_abs_columns(np.ones((1, 2, 3, 8)), [0, 2])))
     prob = {"num_vars": 2, "names": ["a", "b"], "bounds": [[0.0, 1.0]] * 2}
     y = np.arange(4.0 * 8)  # N = 8 model runs of N (d + 2)
     step("Sobol bootstrap", lambda: sensitivity.saltelli_indices(
