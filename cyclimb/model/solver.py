@@ -303,13 +303,43 @@ def solve(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, model="consistent",
         out, state = _moments_with_state(model, prep.opts, prep.q1, prep.per, N, keep, pedal, S)
     else:
         out = _moments_blocks(model, prep.opts, prep.q1, prep.per, N, keep, pedal)
+    return _result(model, prep, out, state if keep_state else None)
+
+
+def _result(model, prep, out, state=None) -> Result:
+    """The :class:`Result` of moments ``out`` ({joint: {field: (N, n)}}) for ``prep``."""
+    S, n_angles = prep.S, prep.q1.size
     moments = {j: JointMoment(**{k: v.reshape(S + (n_angles,)) for k, v in out[j].items()})
                for j in JOINTS}
     return Result(model=model, options=prep.opts, q1=prep.q1, rpm=np.broadcast_to(prep.rpm, S),
                   accel=np.broadcast_to(prep.accel, S),
                   saddle_pct=np.broadcast_to(prep.saddle_pct, S),
                   mu=np.broadcast_to(prep.mu, S), l_y=np.broadcast_to(prep.l_y, S),
-                  reachable=prep.reachable, state=state if keep_state else None, **moments)
+                  reachable=prep.reachable, state=state, **moments)
+
+
+def solve_forces(rpm=64.0, accel=0.0, saddle_pct=100.0, mu=0.0, *, pedal: PedalLoad,
+                 forces, options: Options | None = None, rider: Rider | None = None,
+                 bike: Bike | None = None, segments: anthropometry.Segments | None = None,
+                 n_angles: int = 72, on_unreachable: str = "raise") -> list[Result]:
+    """:func:`solve` (consistent model, numpy engine) under several pedal forces at the one
+    foot angle ``pedal`` sets: one reach check and one linkage for all of them.
+
+    Result ``i`` holds the moments under the force ``forces[i].on_pedal`` applies at the
+    foot angle of ``pedal.foot``. For loads that set the same foot angle as ``pedal`` (a
+    measured load with its forces scaled, :func:`cyclimb.studies.scaled_loads.scaled_load`)
+    result ``i`` is ``solve(..., pedal=forces[i])`` bit for bit (the same computation, its
+    kinematics done once). The other parameters are :func:`solve`'s.
+    """
+    forces = list(forces)
+    if not forces:
+        raise ValueError("forces is empty: give at least one pedal load")
+    prep = _prepare(rpm, accel, saddle_pct, mu, model="consistent", options=options,
+                    rider=rider, bike=bike, segments=segments, pedal=pedal, n_angles=n_angles,
+                    on_unreachable=on_unreachable, engine="numpy", keep_state=False)
+    outs = _moments_blocks("consistent", prep.opts, prep.q1, prep.per, prep.N,
+                           prep.reachable.ravel(), pedal, forces=forces)
+    return [_result("consistent", prep, out) for out in outs]
 
 
 #: Crank-angle points from which :func:`solve` and :func:`solve_reduced` use numba's
@@ -491,23 +521,31 @@ def _closes_blocks(model, opts, q1, per, N, pedal=None):
     return ok_angle
 
 
-def _moments_blocks(model, opts, q1, per, N, keep, pedal=None):
-    """numpy engine: {joint: {field: (N, n)}} moments, NaN where ``keep`` is False."""
-    out = {j: {f.name: np.empty((N, len(q1))) for f in fields(JointMoment)}  # NaN-filled below
-           for j in JOINTS}
+def _moments_blocks(model, opts, q1, per, N, keep, pedal=None, *, forces=None):
+    """numpy engine: {joint: {field: (N, n)}} moments, NaN where ``keep`` is False; with
+    ``forces``, a list of them, one per load of ``forces`` at the foot angle of ``pedal``
+    (:func:`solve_forces`)."""
+    outs = [{j: {f.name: np.empty((N, len(q1))) for f in fields(JointMoment)}  # NaN-filled
+             for j in JOINTS} for _ in (forces or [pedal])]
     with np.errstate(invalid="ignore", divide="ignore"):
         for sl in _blocks(N, len(q1)):
             if not keep[sl].any():
                 continue
-            loads = _compute(model, opts, q1, _part(per, sl), pedal)
-            for j in JOINTS:
-                m = getattr(loads, j)
-                for f in fields(JointMoment):
-                    out[j][f.name][sl] = getattr(m, f.name)
-    for j in JOINTS:
-        for v in out[j].values():
-            v[~keep] = np.nan  # in place: no second copy of the outputs
-    return out
+            p = _part(per, sl)
+            if forces is None:
+                block = [_compute(model, opts, q1, p, pedal)]
+            else:
+                block = _compute_forces(opts, q1, p, pedal, forces)
+            for out, loads in zip(outs, block, strict=True):
+                for j in JOINTS:
+                    m = getattr(loads, j)
+                    for f in fields(JointMoment):
+                        out[j][f.name][sl] = getattr(m, f.name)
+    for out in outs:
+        for j in JOINTS:
+            for v in out[j].values():
+                v[~keep] = np.nan  # in place: no second copy of the outputs
+    return outs[0] if forces is None else outs
 
 
 def _moments_with_state(model, opts, q1, per, N, keep, pedal, S):
@@ -567,9 +605,49 @@ def _pedal_foot(pedal, opts, q1, p):
                                   (fa.q2, fa.q2_d, fa.q2_dd, fa.phi_f)))
 
 
+def _consistent_linkage(opts, q1, p, pedal):
+    """Consistent model, one block: the foot angle (``pedal``'s, else eq. 3.72 in the
+    linkage), the linkage and the centres of mass."""
+    c = lambda name: _col(p[name])  # noqa: E731
+    q1_d, q1_dd = _crank_states(p)
+    foot = None if pedal is None else _pedal_foot(pedal, opts, q1, p)
+    lk = kinematics.linkage(q1, q1_d, q1_dd, l_y=c("l_y"), foot_reference=opts.foot_reference,
+                            knee_branch=opts.knee_branch, foot=foot, l_c=c("l_c"),
+                            l_f=c("l_f"), l_s=c("l_s"), l_t=c("l_t"), l_x=c("l_x"))
+    mc = mass_centres.mass_centres(lk, c_f=c("c_f"), c_s=c("c_s"), c_t=c("c_t"))
+    return foot, lk, mc
+
+
+def _consistent_loads(opts, q1, p, pedal, foot, lk, mc):
+    """Consistent model, one block: the joint loads of the linkage ``lk`` under the thesis
+    load (``pedal`` None) or the force ``pedal`` applies at the foot angle ``foot``."""
+    c = lambda name: _col(p[name])  # noqa: E731
+    xdd, g = c("accel"), c("g")
+    if pedal is None:
+        M_BR = _col(bicycle.bicycle_rider_mass(p["M_B"], p["M_R"]))
+        F_P = dynamics.pedal_load(q1, xdd, c("mu"), F_R=c("F_R"), M_BR=M_BR, g=g,
+                                  pedal_load=opts.pedal_load)
+    else:  # the pedal pushes the foot back: minus the foot's force on the pedal
+        F_P = -pedal.on_pedal(np.broadcast_to(q1, foot.q2.shape), foot)
+    return dynamics.joint_loads(lk, mc, F_P, xdd, g=g, travel_direction=opts.travel_direction,
+                                m_f=c("m_f"), m_s=c("m_s"), m_t=c("m_t"), I_fcg=c("I_fcg"),
+                                I_scg=c("I_scg"), I_tcg=c("I_tcg"))
+
+
+def _compute_forces(opts, q1, p, pedal, forces):
+    """Consistent model, one block: the joint loads under each load of ``forces`` at the
+    foot angle and linkage of ``pedal`` (computed once)."""
+    foot, lk, mc = _consistent_linkage(opts, q1, p, pedal)
+    return [_consistent_loads(opts, q1, p, f, foot, lk, mc) for f in forces]
+
+
 def _compute(model, opts, q1, p, pedal=None, *, full_state=False):
     """Joint loads for one block of conditions (1-D per-condition arrays or scalars);
     with ``full_state`` the :class:`State` (linkage, centres of mass, loads) instead."""
+    if model == "consistent":
+        foot, lk, mc = _consistent_linkage(opts, q1, p, pedal)
+        loads = _consistent_loads(opts, q1, p, pedal, foot, lk, mc)
+        return State(linkage=lk, centres=mc, loads=loads) if full_state else loads
     c = lambda name: _col(p[name])  # noqa: E731
     q1_d, q1_dd = _crank_states(p)
     xdd, muc, g = c("accel"), c("mu"), c("g")
@@ -577,19 +655,6 @@ def _compute(model, opts, q1, p, pedal=None, *, full_state=False):
     geo = dict(l_c=c("l_c"), l_f=c("l_f"), l_s=c("l_s"), l_t=c("l_t"), l_x=c("l_x"))
     mass = dict(m_f=c("m_f"), m_s=c("m_s"), m_t=c("m_t"), I_fcg=c("I_fcg"), I_scg=c("I_scg"),
                 I_tcg=c("I_tcg"))
-    if model == "consistent":
-        foot = None if pedal is None else _pedal_foot(pedal, opts, q1, p)
-        lk = kinematics.linkage(q1, q1_d, q1_dd, l_y=c("l_y"), foot_reference=opts.foot_reference,
-                                knee_branch=opts.knee_branch, foot=foot, **geo)
-        mc = mass_centres.mass_centres(lk, c_f=c("c_f"), c_s=c("c_s"), c_t=c("c_t"))
-        if pedal is None:
-            F_P = dynamics.pedal_load(q1, xdd, muc, F_R=c("F_R"), M_BR=M_BR, g=g,
-                                      pedal_load=opts.pedal_load)
-        else:  # the pedal pushes the foot back: minus the foot's force on the pedal
-            F_P = -pedal.on_pedal(np.broadcast_to(q1, foot.q2.shape), foot)
-        loads = dynamics.joint_loads(lk, mc, F_P, xdd, g=g,
-                                     travel_direction=opts.travel_direction, **mass)
-        return State(linkage=lk, centres=mc, loads=loads) if full_state else loads
     kin = printed.printed_kinematics(q1, q1_d, q1_dd, l_y=c("l_y"), knee_branch=opts.knee_branch,
                                      quadratic_constant=opts.quadratic_constant, **geo)
     loads = printed.printed_loads(q1, xdd, muc, kin, l_f=geo["l_f"], l_s=geo["l_s"],

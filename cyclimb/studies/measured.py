@@ -112,8 +112,28 @@ class PeriodicSignal:
         # Each distinct angle once (a (cadences, angles) grid repeats the same angles per
         # cadence); per angle the arithmetic is unchanged, so are the values.
         uniq, inverse = np.unique(theta, return_inverse=True)
-        terms = (w * c * (1j * m) ** nu) * np.exp(1j * m * uniq[:, None])
+        terms = (w * c * (1j * m) ** nu) * _phases(c.size, uniq)
         return np.real(terms.sum(axis=-1))[inverse].reshape(theta.shape)
+
+
+#: exp(i m theta) per (number of terms, angles), shared by every signal with that many
+#: Fourier terms: a load scaled to a power is a new signal with the same angles.
+_PHASES: dict = {}
+PHASES_SIZE = 16
+
+
+def _phases(n_terms: int, theta: np.ndarray) -> np.ndarray:
+    """``exp(1j * m * theta[:, None])`` for m = 0 .. n_terms - 1 (kept for the last
+    `PHASES_SIZE` (n_terms, angles); read-only)."""
+    key = (n_terms, theta.shape, theta.tobytes())
+    found = _PHASES.get(key)
+    if found is None:
+        if len(_PHASES) >= PHASES_SIZE:
+            _PHASES.pop(next(iter(_PHASES)))
+        m = np.arange(n_terms)
+        found = _PHASES[key] = np.exp(1j * m * theta[:, None])
+        found.flags.writeable = False
+    return found
 
 
 def periodic_signal(crank_angle_deg, values, *, method="fourier") -> PeriodicSignal:

@@ -17,7 +17,8 @@ The moments come from :func:`cyclimb.model.solve` (``pedal=``). A factor that di
 condition to condition is applied by superposition: the Newton-Euler equations are linear
 in the pedal load (the static/kinematic partition of eq. A.4), so
 ``M(k) = M(0) + k (M(1) - M(0))``, from two solves of the whole grid (the load with zero
-forces, and as given), exact to round-off.
+forces, and as given; one linkage for both, :func:`cyclimb.model.solver.solve_forces`),
+exact to round-off.
 
 The mean is taken over the same evenly spaced crank angles as the joint moments, so the
 power is held to round-off. Glossary: ``P`` mean crank power of the one modelled leg [W];
@@ -27,13 +28,15 @@ power is held to round-off. Glossary: ``P`` mean crank power of the one modelled
 from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
+from functools import cached_property
 
 import numpy as np
 
-from cyclimb.model import JOINTS, Result, geometry, solve
+from cyclimb.model import JOINTS, Result, geometry
 from cyclimb.model.dynamics import JointMoment
 from cyclimb.model.params import Options, rpm_to_rad_s, thesis_bike, thesis_rider
 from cyclimb.model.power import crank_power_at
+from cyclimb.model.solver import solve_forces
 from cyclimb.studies import measured
 
 TWO_PI = 2.0 * np.pi
@@ -87,6 +90,14 @@ def force_scale(load: measured.MeasuredLoad, *, power, rpm, options: Options | N
     return np.asarray(power, dtype=float) / p1
 
 
+def _unit_and_zero(load, rpm, saddle_pct, *, options, rider, bike, n_angles):
+    """Moments under ``load`` as given and with zero forces (the two ends of the
+    superposition), from one linkage: scaling the forces leaves the foot angle as it is."""
+    return solve_forces(rpm, 0.0, saddle_pct, 0.0, pedal=load,
+                        forces=(load, scaled_load(load, 0.0)), options=options, rider=rider,
+                        bike=bike, n_angles=n_angles, on_unreachable="mask")
+
+
 def solve_scaled(load: measured.MeasuredLoad, *, force_scale, rpm, saddle_pct,
                  options: Options | None = None, rider=None, bike=None,
                  n_angles=72) -> Result:
@@ -98,10 +109,8 @@ def solve_scaled(load: measured.MeasuredLoad, *, force_scale, rpm, saddle_pct,
     """
     k, rpm, saddle = np.broadcast_arrays(*(np.asarray(v, float) for v in
                                            (force_scale, rpm, saddle_pct)))
-    kw = dict(model="consistent", options=options, rider=rider, bike=bike, n_angles=n_angles,
-              on_unreachable="mask")
-    r1 = solve(rpm, 0.0, saddle, 0.0, pedal=load, **kw)
-    r0 = solve(rpm, 0.0, saddle, 0.0, pedal=scaled_load(load, 0.0), **kw)
+    r1, r0 = _unit_and_zero(load, rpm, saddle, options=options, rider=rider, bike=bike,
+                            n_angles=n_angles)
     kk = k[..., None]
     moments = {j: JointMoment(**{f.name: getattr(getattr(r0, j), f.name) + kk * (
         getattr(getattr(r1, j), f.name) - getattr(getattr(r0, j), f.name))
@@ -152,12 +161,17 @@ class LoadFamily:
     m1: dict
     p1: np.ndarray
 
+    @cached_property
+    def _slope(self) -> dict:
+        """``m1 - m0`` per joint [N m], computed once for every power."""
+        return {j: self.m1[j] - self.m0[j] for j in JOINTS}
+
     def averages(self, power) -> dict:
         """Thesis averages sum|M|/n [N m] per joint and ``'sum'`` at mean crank power
         ``power`` [W] (scalar), per cadence; NaN where the linkage does not close."""
         k = (float(power) / self.p1)[:, None]
-        out = {j: np.mean(np.abs(self.m0[j] + k * (self.m1[j] - self.m0[j])), axis=-1)
-               for j in JOINTS}
+        slope = self._slope
+        out = {j: np.mean(np.abs(self.m0[j] + k * slope[j]), axis=-1) for j in JOINTS}
         out["sum"] = out["ankle"] + out["knee"] + out["hip"]
         return out
 
@@ -177,9 +191,7 @@ def load_family(load: measured.MeasuredLoad, *, rpm, saddle_pct, options: Option
     if np.any(p1 <= 0):
         raise ValueError(f"load {load.label!r} delivers no positive mean crank power "
                          f"({np.min(p1):.3g} W at scale 1): it cannot be scaled to a power")
-    kw = dict(model="consistent", options=options, rider=rider, bike=bike, n_angles=n_angles,
-              on_unreachable="mask")
-    r1 = solve(rpm, 0.0, float(saddle_pct), 0.0, pedal=load, **kw)
-    r0 = solve(rpm, 0.0, float(saddle_pct), 0.0, pedal=scaled_load(load, 0.0), **kw)
+    r1, r0 = _unit_and_zero(load, rpm, float(saddle_pct), options=options, rider=rider,
+                            bike=bike, n_angles=n_angles)
     return LoadFamily(rpm=rpm, m0={j: getattr(r0, j).total for j in JOINTS},
                       m1={j: getattr(r1, j).total for j in JOINTS}, p1=p1)

@@ -88,3 +88,43 @@ def test_load_family_equals_solving_at_each_power():
             np.testing.assert_allclose(got[j], want[j], rtol=1e-12, atol=1e-9)
     # and the averages do change with the power (a family that ignored it would fail)
     assert np.all(np.abs(fam.averages(250.0)["knee"] - fam.averages(40.0)["knee"]) > 1.0)
+
+
+@pytest.mark.parametrize("which", ["park", "kautz_low", "thesis"])
+def test_solve_forces_is_solve_under_each_scaled_load_bit_for_bit(which):
+    """One linkage for several scalings of a load: each result is solve(..., pedal=that
+    load) exactly, unreachable conditions (75 % under the horizontal-foot reading) and all."""
+    from cyclimb.model.solver import solve_forces
+
+    load = me.thesis_load() if which == "thesis" else _load(which)
+    forces = [load, sl.scaled_load(load, 0.0), sl.scaled_load(load, 2.7)]
+    opts = Options(foot_reference="horizontal", knee_branch="minus")
+    kw = dict(options=opts, on_unreachable="mask")
+    conditions = ([30.0, 64.0, 130.0], 0.0, np.array([[40.0], [50.0], [75.0]]), 0.0)
+    got = solve_forces(*conditions, pedal=load, forces=forces, **kw)
+    assert len(got) == len(forces)
+    for res, force in zip(got, forces, strict=True):
+        want = solve(*conditions, pedal=force, **kw)
+        np.testing.assert_array_equal(res.reachable, want.reachable)
+        assert not res.reachable.all() and res.reachable.any()
+        for j in ("ankle", "knee", "hip"):
+            for field in ("total", "torque", "vertical", "horizontal", "distal"):
+                a, b = getattr(getattr(res, j), field), getattr(getattr(want, j), field)
+                if a is None:
+                    assert b is None
+                    continue
+                assert a.tobytes() == b.tobytes(), (j, field)
+    assert not np.array_equal(got[0].knee.total, got[1].knee.total)  # the forces count
+    with pytest.raises(ValueError, match="forces is empty"):
+        solve_forces(64.0, pedal=load, forces=[])
+
+
+def test_load_family_averages_are_the_superposition_bit_for_bit():
+    park = _load("park")
+    rpm = np.array([45.0, 80.0])
+    fam = sl.load_family(park, rpm=rpm, saddle_pct=75.0)
+    for P in (40.0, 250.0, 40.0):
+        k = (P / fam.p1)[:, None]
+        for j in ("ankle", "knee", "hip"):
+            want = np.mean(np.abs(fam.m0[j] + k * (fam.m1[j] - fam.m0[j])), axis=-1)
+            assert fam.averages(P)[j].tobytes() == want.tobytes()
