@@ -27,8 +27,10 @@
 #
 # **Where the verdicts come from.** The pipeline's rule `claim_tables` judges every claim
 # (`cyclimb.evidence.claims`) and writes `results/claims/`: `claims_results.csv` (one row
-# per claim, model and reading), `summary.csv`, `reading_sensitivity.csv` and
-# `diagnostic.csv`. This notebook reads those tables and explains them; it writes nothing.
+# per claim, model and reading), `summary.csv`, `reading_sensitivity.csv`,
+# `diagnostic.csv`, and `verdicts.csv` with `differing_readings.csv` (the verdict of record
+# per claim and model, and the readings that change it: the report's tables). This
+# notebook reads those tables and explains them; it writes nothing.
 #
 # **What to change.** The models and the readings of the saddle height are settings of the
 # pipeline (`config/config.yaml`: `models`, `figures: saddle_pct` for the verdict of
