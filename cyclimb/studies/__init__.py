@@ -33,6 +33,8 @@ Modules
 - :mod:`~cyclimb.studies.fit_text`: the plain-text report of ``cyclimb fit``.
 - :mod:`~cyclimb.studies.option_words`: the options the thesis leaves open, in words (one
   vocabulary for every reader).
+- :mod:`~cyclimb.studies.warm`: fills numba's on-disk cache with every compiled function
+  the pipeline and the tests call (``python -m cyclimb.studies.warm``).
 
 May import: :mod:`cyclimb.model`, :mod:`cyclimb.io`.
 """
