@@ -12,9 +12,11 @@ PYTHON ?= python3
 JOBS ?= 2
 SNAKEMAKE_ARGS ?=
 # make test skips the tests marked slow (the second clean pipeline run and its byte-for-byte
-# comparison, property-based sweeps, SLURM, JupyterLab, the full report check); one clean
-# run of the reduced pipeline (marked pipeline, config/ci.yaml) always runs, started in the
-# background as the session starts so that the other tests run beside it. CI runs
+# comparison, property-based sweeps, SLURM, JupyterLab, the report in headless Chromium, the
+# full report check); one clean run of the reduced pipeline (marked pipeline,
+# config/ci.yaml) always runs, started in the background as the session starts so that the
+# other tests run beside it (the kernel compiled once before it: tests/workflow/
+# kernel_cache.py). CI runs
 # everything: make test PYTEST_ARGS= (see .ci/run). The markers by cost are listed in
 # pyproject.toml; make test PYTEST_ARGS='-m "not slow and not pipeline and not subprocess"'
 # runs only the in-process tests.

@@ -27,15 +27,16 @@ published:
   n_angles_work: 360
   kautz_cadence_rpm: 64
   ericson_condition: {power_W: 60, cadence_rpm: 60}
-# The pipeline tests run everything (CI twice): smaller uncertainty runs, a shorter
-# animation (one frame per 45 deg of crank) and fewer subject-bootstrap resamples keep
-# every stage in it at a fraction of the cost.
+# The pipeline tests run everything (CI twice): smaller uncertainty runs in one chunk per
+# model (tests/studies/test_uncertainty.py checks that chunks merge to the unchunked
+# tables), a shorter animation (one frame per 45 deg of crank) and fewer subject-bootstrap
+# resamples keep every stage in it at a fraction of the cost.
 explore:
   frames: 8
 uncertainty:
   monte_carlo:
     n_samples: 2000
-    n_chunks: 2
+    n_chunks: 1
   sensitivity:
     base_samples: 256
 subjects:

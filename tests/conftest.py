@@ -104,6 +104,14 @@ def clean_runs(request, tmp_path_factory):
     needed |= {RUN_READERS[name] for item in request.session.items
                for name in getattr(item, "fixturenames", ()) if name in RUN_READERS}
     runs = CleanRuns(tmp_path_factory)
+    if needed:
+        # Compile the kernel once into the working tree's numba cache, which each run's
+        # copy takes (in a fresh clone its jobs would otherwise compile it again and again).
+        from tests.workflow.conftest import REPO, snakemake_env
+        from tests.workflow.kernel_cache import start_warming
+
+        for proc in start_warming(REPO, snakemake_env()):
+            proc.wait()
     try:
         for name in sorted(needed):
             runs.start(name)

@@ -25,7 +25,9 @@ import pytest
 from cyclimb.io.files import REPO_DIR
 from tests.browser import chrome
 
-pytestmark = pytest.mark.browser
+# Each module starts headless Chromium and builds a report to open in it (10-25 CPU-s):
+# CI runs it, make test does not.
+pytestmark = [pytest.mark.browser, pytest.mark.slow]
 
 SHOTS = REPO_DIR / "results" / "report"
 MODELS = ("consistent", "printed")

@@ -17,7 +17,7 @@ import pytest
 
 from cyclimb import io
 
-from . import forked
+from . import forked, kernel_cache
 
 REPO = io.REPO_DIR
 BIN = Path(sys.executable).parent
@@ -61,7 +61,9 @@ def job_counts(output: str) -> dict:
 
 
 def tracked_copy(dest: Path) -> Path:
-    """Copy the files git tracks (and new, not ignored ones) to ``dest``."""
+    """Copy the files git tracks (and new, not ignored ones) to ``dest``, and the compiled
+    kernel's numba cache (tests/workflow/kernel_cache.py: valid in the copy, whose jobs
+    then load the kernel instead of compiling it)."""
     files = subprocess.run(["git", "ls-files", "--cached", "--others", "--exclude-standard"],
                            cwd=REPO, capture_output=True, text=True, check=True).stdout.split()
     for f in files:
@@ -69,6 +71,7 @@ def tracked_copy(dest: Path) -> Path:
         if src.is_file():
             (dest / f).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(src, dest / f)
+    kernel_cache.copy_into(REPO, dest)
     return dest
 
 
