@@ -12,6 +12,7 @@ counts the pages as pdfplumber reads them (a reader independent of typst).
 
 from __future__ import annotations
 
+import functools
 import os
 from collections import defaultdict
 from dataclasses import dataclass
@@ -80,14 +81,8 @@ def _page_problems(number: int, page, limit: int) -> list[Problem]:
 
 def overprinted(pdf: str | os.PathLike, *, limit_per_page: int = 3) -> list[Problem]:
     """Every page's overprinted or off-page text (at most ``limit_per_page`` each)."""
-    import pdfplumber
-
-    problems = []
-    with pdfplumber.open(pdf) as doc:
-        for number, page in enumerate(doc.pages, start=1):
-            problems += _page_problems(number, page, limit_per_page)
-            page.flush_cache()
-    return problems
+    return [problem for number, page in enumerate(_pages(pdf), start=1)
+            for problem in _page_problems(number, page, limit_per_page)]
 
 
 def page_count(pdf: str | os.PathLike) -> int:
@@ -119,11 +114,36 @@ def past_text_block(pdf: str | os.PathLike, *, margin_pt: float = MARGIN_X_PT,
                     limit_per_page: int = 3) -> list[Problem]:
     """Table rules and text of every page that reach past the text block (the page less
     ``margin_pt`` each side): a table wider than the column, a cell's long word run out."""
+    return [problem for number, page in enumerate(_pages(pdf), start=1)
+            for problem in _past_block(number, page, margin_pt, limit_per_page)]
+
+
+@dataclass(frozen=True)
+class _Page:
+    """What the checks read of one page: its size [pt], glyphs, lines and rectangles
+    (pdfplumber's objects)."""
+
+    width: float
+    height: float
+    chars: list
+    lines: list
+    rects: list
+
+
+def _pages(pdf: str | os.PathLike) -> tuple[_Page, ...]:
+    """Every page of ``pdf`` as pdfplumber reads it, read once per version of the file
+    (the checks of one build share one reading)."""
+    st = os.stat(pdf)
+    return _read_pages(os.path.abspath(pdf), st.st_mtime_ns, st.st_size)
+
+
+@functools.lru_cache(maxsize=4)
+def _read_pages(path: str, mtime_ns: int, size: int) -> tuple[_Page, ...]:
     import pdfplumber
 
-    problems = []
-    with pdfplumber.open(pdf) as doc:
-        for number, page in enumerate(doc.pages, start=1):
-            problems += _past_block(number, page, margin_pt, limit_per_page)
+    pages = []
+    with pdfplumber.open(path) as doc:
+        for page in doc.pages:
+            pages.append(_Page(page.width, page.height, page.chars, page.lines, page.rects))
             page.flush_cache()
-    return problems
+    return tuple(pages)
