@@ -1,7 +1,9 @@
-"""The test suite's default tier (``make test``: ``pytest -m "not slow"``) in a fresh clone,
-before and after.
+"""The test suite's default tier (``make test``) in a fresh clone, before and after.
 
 ``python benchmarks/bench_tests.py [--baseline cdc3cb0] [--pytest-args '-m "not slow"']``
+
+Without ``--pytest-args`` each version runs with the ``PYTEST_ARGS`` of its own Makefile
+(``-m "not slow"`` before, ``-m "not slow" -n 2 --dist loadfile`` with pytest-xdist after).
 
 Each version is a fresh ``git clone`` of this repository checked out at ``--baseline`` and at
 ``HEAD`` (no pipeline outputs, no caches), beside a link to ``../shared`` when there is one;
@@ -41,6 +43,15 @@ def clone(ref: str, dest: Path) -> Path:
     return dest
 
 
+def make_test_args(root: Path) -> list[str]:
+    """``make test``'s pytest arguments in the clone at ``root`` (its Makefile's
+    ``PYTEST_ARGS ?=`` line)."""
+    for line in (root / "Makefile").read_text().splitlines():
+        if line.startswith("PYTEST_ARGS ?="):
+            return shlex.split(line.split("?=", 1)[1])
+    return ["-m", "not slow"]
+
+
 def run_tests(root: Path, pytest_args: list[str]) -> dict:
     env = dict(os.environ, PYTHONPATH=str(root), PATH=f"{BIN}{os.pathsep}{os.environ['PATH']}")
     env.pop("CYCLIMB_DATA", None)
@@ -55,6 +66,7 @@ def run_tests(root: Path, pytest_args: list[str]) -> dict:
     lines = [ln for ln in proc.stdout.splitlines() if ln.strip()]
     return {"wall_s": wall,
             "cpu_s": (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime),
+            "pytest_args": pytest_args,
             "exit_status": proc.returncode, "summary": lines[-1] if lines else "",
             "load_average_start": load, "load_average_end": os.getloadavg()}
 
@@ -65,18 +77,19 @@ def main(argv=None):
     p.add_argument("--baseline", default="cdc3cb0",
                    help="git ref of the code before (default: cdc3cb0, the start of issue 26)")
     p.add_argument("--no-baseline", action="store_true", help="time this checkout only")
-    p.add_argument("--pytest-args", default='-m "not slow"',
-                   help="pytest's arguments (default: make test's, -m \"not slow\")")
+    p.add_argument("--pytest-args", default=None,
+                   help="pytest's arguments (default: make test's in each version)")
     a = p.parse_args(argv)
-    pytest_args = shlex.split(a.pytest_args)
     tmp = Path(tempfile.mkdtemp(prefix="cyclimb-bench-tests-"))
-    result = {"pytest_args": pytest_args, "load_average_start": os.getloadavg()}
+    result = {"load_average_start": os.getloadavg()}
     try:
         versions = {"after": "HEAD"} if a.no_baseline else {"before": a.baseline,
                                                             "after": "HEAD"}
         for name, ref in versions.items():
             root = clone(ref, tmp / name / "main")
-            result[name] = run_tests(root, pytest_args)
+            args = (shlex.split(a.pytest_args) if a.pytest_args is not None
+                    else make_test_args(root))
+            result[name] = run_tests(root, args)
             print(json.dumps({name: result[name]}), file=sys.stderr, flush=True)
         rows = {}
         for key, label in (("wall_s", "make test wall"), ("cpu_s", "make test CPU")):

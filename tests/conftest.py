@@ -1,6 +1,7 @@
 """Shared fixtures: the Table 4.1 rider and bicycle, and a linkage builder; the cost
 markers of the tests that run snakemake in a project copy."""
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -70,26 +71,45 @@ RUN_READERS = {"reduced_build": "built"}
 
 
 class CleanRuns:
-    """The session's clean pipeline runs by fixture name; :meth:`wait` starts a run that
-    was not started with the session, then waits for it."""
+    """The session's clean pipeline runs by fixture name, shared by pytest-xdist's workers
+    (tests/workflow/conftest.py: CleanRun); :meth:`wait` starts a run that was not
+    started with the session, then waits for it."""
 
     def __init__(self, tmp_path_factory):
-        self._factory, self._runs = tmp_path_factory, {}
+        from tests.workflow.conftest import session_folder
+
+        self._folder, self._runs = session_folder(tmp_path_factory), {}
+
+    def warm_kernel(self) -> None:
+        """Compile the kernel once into the working tree's numba cache, which each run's
+        copy takes (in a fresh clone every job would otherwise compile it again), before
+        the first run starts; the other workers wait for it rather than compile it too."""
+        from tests.workflow.conftest import REPO, claim, snakemake_env, wait_for
+        from tests.workflow.kernel_cache import start_warming
+
+        done = self._folder / "kernel-warm.done"
+        if claim(self._folder / "kernel-warm.claimed"):
+            try:
+                for proc in start_warming(REPO, snakemake_env()):
+                    proc.wait()
+            finally:
+                done.touch()
+        wait_for(done, "the kernel's numba cache", timeout=600.0)
 
     def start(self, name: str) -> None:
         from tests.workflow.conftest import CleanRun
 
         if name not in self._runs:
             folder, args = CLEAN_RUNS[name]
-            self._runs[name] = CleanRun(self._factory.mktemp(folder) / "main", *args)
+            self._runs[name] = CleanRun(self._folder / folder, *args)
 
     def wait(self, name: str) -> Path:
         self.start(name)
         return self._runs[name].wait()
 
-    def stop(self) -> None:
+    def stop(self, *, finish: bool = False) -> None:
         for run in self._runs.values():
-            run.stop()
+            run.stop(finish=finish)
 
 
 @pytest.fixture(scope="session", autouse=True)
@@ -97,27 +117,25 @@ def clean_runs(request, tmp_path_factory):
     """Start, as the session starts, each clean pipeline run that a selected test needs, in
     the background: the runs take minutes and mostly wait on job start-ups, so the other
     tests run beside them instead of after them. The fixtures of test_pipeline.py wait for
-    their run (its exit status, and its log on failure, are checked there)."""
+    their run (its exit status, and its log on failure, are checked there). Under
+    pytest-xdist (``make test``: two workers) one worker starts each run and, when its
+    own tests are done, lets the run finish for the others."""
     needed = {name for item in request.session.items
               if Path(item.path).resolve() == PIPELINE_TESTS.resolve()
               for name in getattr(item, "fixturenames", ()) if name in CLEAN_RUNS}
     needed |= {RUN_READERS[name] for item in request.session.items
                for name in getattr(item, "fixturenames", ()) if name in RUN_READERS}
     runs = CleanRuns(tmp_path_factory)
-    if needed:
-        # Compile the kernel once into the working tree's numba cache, which each run's
-        # copy takes (in a fresh clone its jobs would otherwise compile it again and again).
-        from tests.workflow.conftest import REPO, snakemake_env
-        from tests.workflow.kernel_cache import start_warming
-
-        for proc in start_warming(REPO, snakemake_env()):
-            proc.wait()
+    session = request.session
     try:
+        if needed:
+            runs.warm_kernel()
         for name in sorted(needed):
             runs.start(name)
         yield runs
     finally:
-        runs.stop()
+        shared = bool(os.environ.get("PYTEST_XDIST_WORKER"))
+        runs.stop(finish=shared and not (session.shouldfail or session.shouldstop))
 
 
 @pytest.fixture(scope="session")

@@ -11,6 +11,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -81,29 +82,74 @@ def workdir(tmp_path_factory):
     return tracked_copy(tmp_path_factory.mktemp("dry") / "main")
 
 
-class CleanRun:
-    """``snakemake ARGS`` in a fresh copy of the tracked files at ``dest``, started in the
-    background at once (a child process with its own session, output in
-    ``dest/../snakemake.log``); :meth:`wait` returns the copy when it has succeeded."""
+def session_folder(tmp_path_factory) -> Path:
+    """The temporary folder of this test session, the same in every pytest-xdist worker
+    (each worker's own base folder is a ``popen-gw<N>`` inside it)."""
+    base = tmp_path_factory.getbasetemp()
+    return base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
 
-    def __init__(self, dest: Path, *args: str):
-        self.args = args
-        self.root = tracked_copy(dest)
-        self.log = dest.parent / "snakemake.log"
+
+def claim(path: Path) -> bool:
+    """Create ``path``; True for the one process of the session that did (the others
+    found it made)."""
+    try:
+        os.close(os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+    except FileExistsError:
+        return False
+    return True
+
+
+def wait_for(path: Path, what: str, timeout: float = 3600.0) -> None:
+    """Wait until ``path`` exists (another process of the session writes it)."""
+    deadline = time.monotonic() + timeout
+    while not path.exists():
+        if time.monotonic() > deadline:
+            raise AssertionError(f"{what}: {path} not written in {timeout:.0f} s")
+        time.sleep(0.2)
+
+
+class CleanRun:
+    """``snakemake ARGS`` in a fresh copy of the tracked files at ``folder/main``, once per
+    test session, in the background (a child with its own process group; output in
+    ``folder/snakemake.log``, exit status in ``folder/status`` when it ends).
+    pytest-xdist's workers share ``folder``: the first to claim it starts the run, and
+    :meth:`wait` in any of them returns the copy when the run has succeeded."""
+
+    def __init__(self, folder: Path, *args: str):
+        self.args, self.proc = args, None
+        self.root = folder / "main"
+        self.log, self.status = folder / "snakemake.log", folder / "status"
+        folder.mkdir(parents=True, exist_ok=True)
+        if not claim(folder / "claimed"):
+            return
+        tracked_copy(self.root)
+        # sh writes snakemake's exit status where every worker can read it.
+        script = '"$@"; echo $? > "$0.part" && mv "$0.part" "$0"'
         with open(self.log, "wb") as log:
-            self.proc = subprocess.Popen([str(BIN / "snakemake"), *args], cwd=self.root,
+            self.proc = subprocess.Popen(["/bin/sh", "-c", script, str(self.status),
+                                          str(BIN / "snakemake"), *args], cwd=self.root,
                                          env=snakemake_env(), stdout=log,
                                          stderr=subprocess.STDOUT, start_new_session=True)
 
     def wait(self) -> Path:
-        if self.proc.wait() != 0:
+        if self.proc is not None:
+            self.proc.wait()
+        wait_for(self.status, f"snakemake {' '.join(self.args)}")
+        code = int(self.status.read_text())
+        if code != 0:
             text = self.log.read_text(errors="replace")
             raise AssertionError(f"snakemake {' '.join(self.args)} failed (exit status "
-                                 f"{self.proc.returncode}; {self.log}):\n{text[-20000:]}")
+                                 f"{code}; {self.log}):\n{text[-20000:]}")
         return self.root
 
-    def stop(self) -> None:
-        """End the run and its jobs if it is still going (the session ended before it)."""
-        if self.proc.poll() is None:
+    def stop(self, *, finish: bool = False) -> None:
+        """End the run and its jobs if this process started it and it is still going (the
+        session ended before it), or with ``finish`` (another worker may still wait for
+        it) let it end first."""
+        if self.proc is None or self.proc.poll() is not None:
+            return
+        if finish:
+            self.proc.wait()
+        else:
             os.killpg(self.proc.pid, signal.SIGTERM)
             self.proc.wait()
