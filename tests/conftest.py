@@ -41,6 +41,17 @@ def angles():
     return np.arange(72) * 2 * np.pi / 72
 
 
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    """numpy scalars of ``record_property`` as Python numbers, the same values: a
+    pytest-xdist worker sends each report to the main process, which cannot take numpy
+    types."""
+    outcome = yield
+    report = outcome.get_result()
+    report.user_properties = [(name, value.item() if isinstance(value, np.generic) else value)
+                              for name, value in report.user_properties]
+
+
 def pytest_terminal_summary(terminalreporter):
     """Print every passed test's ``record_property("summary", ...)`` line (numbers that a
     test measures for the ledgers, e.g. the biorbd agreement), with or without ``-s``."""
