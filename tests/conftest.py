@@ -101,8 +101,7 @@ class CleanRuns:
         done = self._folder / "kernel-warm.done"
         if claim(self._folder / "kernel-warm.claimed"):
             try:
-                for proc in start_warming(REPO, snakemake_env()):
-                    proc.wait()
+                start_warming(REPO, snakemake_env()).wait()
             finally:
                 done.touch()
         wait_for(done, "the kernel's numba cache", timeout=600.0)
