@@ -16,12 +16,13 @@ SNAKEMAKE_ARGS ?=
 # full report check); one clean run of the reduced pipeline (marked pipeline,
 # config/ci.yaml) always runs, started in the background as the session starts so that the
 # other tests run beside it (the kernel compiled once before it: tests/workflow/
-# kernel_cache.py). Two pytest-xdist workers share the cores with that run, each taking
-# whole test files (--dist loadfile: a module's fixtures are built once). CI runs
-# everything, in one process: make test PYTEST_ARGS= (see .ci/run). The markers by cost
-# are listed in pyproject.toml; make test PYTEST_ARGS='-m "not slow and not pipeline and
-# not subprocess"' runs only the in-process tests.
-PYTEST_ARGS ?= -m "not slow" -n 2 --dist loadfile
+# kernel_cache.py). make test PYTEST_ARGS='-m "not slow" -n 2 --dist loadfile' runs the
+# other tests in two pytest-xdist workers beside that run, each taking whole test files
+# (one worker starts the run, every worker waits for it). CI runs everything: make test
+# PYTEST_ARGS= (see .ci/run). The markers by cost are listed in pyproject.toml; make test
+# PYTEST_ARGS='-m "not slow and not pipeline and not subprocess"' runs only the
+# in-process tests.
+PYTEST_ARGS ?= -m "not slow"
 LAB_ARGS ?=
 
 VENV := .venv

@@ -3,7 +3,9 @@
 ``python benchmarks/bench_tests.py [--baseline cdc3cb0] [--pytest-args '-m "not slow"']``
 
 Without ``--pytest-args`` each version runs with the ``PYTEST_ARGS`` of its own Makefile
-(``-m "not slow"`` before, ``-m "not slow" -n 2 --dist loadfile`` with pytest-xdist after).
+(``-m "not slow"``); ``--pytest-args '-m "not slow" -n 2 --dist loadfile'`` times the tier
+in two pytest-xdist workers (a version from before the workers shared the clean run starts
+it in each worker).
 
 Each version is a fresh ``git clone`` of this repository checked out at ``--baseline`` and at
 ``HEAD`` (no pipeline outputs, no caches), beside a link to ``../shared`` when there is one;

@@ -128,8 +128,8 @@ def clean_runs(request, tmp_path_factory):
     the background: the runs take minutes and mostly wait on job start-ups, so the other
     tests run beside them instead of after them. The fixtures of test_pipeline.py wait for
     their run (its exit status, and its log on failure, are checked there). Under
-    pytest-xdist (``make test``: two workers) one worker starts each run and, when its
-    own tests are done, lets the run finish for the others."""
+    pytest-xdist (``-n 2``) one worker starts each run and, when its own tests are done,
+    lets the run finish for the others."""
     needed = {name for item in request.session.items
               if Path(item.path).resolve() == PIPELINE_TESTS.resolve()
               for name in getattr(item, "fixturenames", ()) if name in CLEAN_RUNS}
