@@ -28,10 +28,11 @@ import os
 import resource
 import subprocess
 import sys
-import tarfile
 import tempfile
 import time
 from pathlib import Path
+
+from before_after import export, print_table
 
 ROOT = Path(__file__).resolve().parents[1]
 #: The first commit measured here with both steps as ``cyclimb.app.steps`` functions.
@@ -83,17 +84,6 @@ def run_step(tree: Path, step: str, job: dict, repeat: int) -> dict:
     return best
 
 
-def export(rev: str, dest: Path) -> Path:
-    dest.mkdir(parents=True)
-    archive = dest / "src.tar"
-    with archive.open("wb") as fh:
-        subprocess.run(["git", "-C", str(ROOT), "archive", rev, "cyclimb", "data"], stdout=fh,
-                       check=True)
-    with tarfile.open(archive) as tar:
-        tar.extractall(dest, filter="data")
-    return dest
-
-
 def has_steps(rev: str) -> bool:
     return all(subprocess.run(["git", "-C", str(ROOT), "cat-file", "-e", f"{rev}:{m}"],
                               capture_output=True).returncode == 0 for m in STEP_MODULES)
@@ -138,12 +128,7 @@ def main(argv=None) -> int:
     err = sys.stderr
     print(f"published and reading-sweep steps, default config; load average {load[0]:.1f} at "
           f"the start, {doc['load_average_end'][0]:.1f} at the end", file=err)
-    print(f"| step process | before {used} | after | before/after |", file=err)
-    print("| --- | --- | --- | --- |", file=err)
-    for name, r in rows.items():
-        print(f"| {name} [{r['unit']}] | {r['before']:.3g} | {r['after']:.3g} | "
-              f"{r['before'] / r['after']:.2f} x |", file=err)
-    print(f"tables whose bytes differ: {', '.join(differing) or 'none'}", file=err)
+    print_table("step process", used, rows, differing, ratio=".2f")
     json.dump(doc, sys.stdout, indent=1)
     print()
     return 0

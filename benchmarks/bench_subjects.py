@@ -33,10 +33,11 @@ import json
 import os
 import subprocess
 import sys
-import tarfile
 import tempfile
 import time
 from pathlib import Path
+
+from before_after import export, print_table
 
 ROOT = Path(__file__).resolve().parents[1]
 #: The first commit with the step (cyclimb.app.steps.subjects) as measured here.
@@ -84,17 +85,6 @@ def run(tree: Path, resamples: int, per_resample: int, out: Path) -> dict:
     return doc
 
 
-def export(rev: str, dest: Path) -> Path:
-    dest.mkdir(parents=True)
-    archive = dest / "src.tar"
-    with archive.open("wb") as fh:
-        subprocess.run(["git", "-C", str(ROOT), "archive", rev, "cyclimb", "data"], stdout=fh,
-                       check=True)
-    with tarfile.open(archive) as tar:
-        tar.extractall(dest, filter="data")
-    return dest
-
-
 def has_step(rev: str) -> bool:
     return subprocess.run(["git", "-C", str(ROOT), "cat-file", "-e", f"{rev}:{STEP_MODULE}"],
                           capture_output=True).returncode == 0
@@ -138,12 +128,7 @@ def main(argv=None) -> int:
     print(f"subject_tables step, {args.resamples} resamples; fit per resample over "
           f"{args.per_resample}; load average {load[0]:.1f} at the start, "
           f"{doc['load_average_end'][0]:.1f} at the end", file=err)
-    print(f"| measure | before {used} | after | before/after |", file=err)
-    print("| --- | --- | --- | --- |", file=err)
-    for name, r in doc["rows"].items():
-        print(f"| {name} [{r['unit']}] | {r['before']:.3g} | {r['after']:.3g} | "
-              f"{r['before'] / r['after']:.1f} x |", file=err)
-    print(f"tables whose bytes differ: {', '.join(differing) or 'none'}", file=err)
+    print_table("measure", used, doc["rows"], differing, ratio=".1f")
     json.dump(doc, sys.stdout, indent=1)
     print()
     return 0
