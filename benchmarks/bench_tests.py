@@ -32,17 +32,10 @@ import tempfile
 import time
 from pathlib import Path
 
+from before_after import clone
+
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
-
-
-def clone(ref: str, dest: Path) -> Path:
-    subprocess.run(["git", "clone", "-q", "--no-checkout", str(REPO), str(dest)], check=True)
-    subprocess.run(["git", "-C", str(dest), "checkout", "-q", ref], check=True)
-    shared = (REPO.parent / "shared").resolve()
-    if shared.exists():
-        (dest.parent / "shared").symlink_to(shared)
-    return dest
 
 
 def make_test_args(root: Path) -> list[str]:

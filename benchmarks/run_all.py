@@ -13,7 +13,8 @@ Sections (each one script in its own processes; ``benchmarks/README.md`` has the
 - ``uncertainty``: ``bench_uncertainty.py --baseline``: Monte Carlo and Sobol at each size.
 - ``pipeline``: ``bench_pipeline.py --baseline``: clean run, no-op, one-value change.
 - every other ``benchmarks/bench_*.py`` that takes ``--baseline`` and prints JSON with a
-  ``ratios`` block (the explorer redraw, the test suite), run as it is.
+  ``ratios`` block (the explorer redraw, the test suite, a fresh clone's ``make venv``,
+  ``make`` and no-op: ``bench_fresh.py``, about 10 minutes), run as it is.
 
 Prints the JSON of every section and then a table: row, before, after, before/after.
 Each section's own JSON also has the load average at its start and end: on a shared
