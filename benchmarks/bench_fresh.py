@@ -90,8 +90,8 @@ def main(argv=None):
         shutil.rmtree(tmp, ignore_errors=True)
     rows = {}
     for step, _ in STEPS:
-        for key, unit in (("wall_s", "s"), ("cpu_s", "CPU-s")):
-            rows[f"{step} {unit}"] = {"before": measured["before"][step][key],
+        for key, unit, what in (("wall_s", "s", "wall"), ("cpu_s", "CPU-s", "CPU")):
+            rows[f"{step}, {what}"] = {"before": measured["before"][step][key],
                                       "after": measured["after"][step][key], "unit": unit}
     doc = {"baseline": a.baseline, "cold_cache": a.cold_cache, "load_average_start": load,
            "load_average_end": os.getloadavg(), **measured, "rows": rows,
