@@ -68,8 +68,8 @@ def claims_page(ctx: Context, registered: set[str], pages: set[str]) -> dict:
         "the other readings that change its verdict) opens under the table, one line per "
         "claim. The verdict "
         "words are defined on the ", ref("sec-glossary", "first page"), ".")]
-    if not ctx.exists("results/claims/claims_results.csv"):
-        blocks.append(ctx.missing_block("Claims results", "results/claims/claims_results.csv"))
+    if not ctx.exists("results/claims/verdicts.csv"):
+        blocks.append(ctx.missing_block("Claim verdicts", "results/claims/verdicts.csv"))
     groups = sorted(claims["group"].unique(), key=_section_key)
     for g in groups:
         rows = claims[claims["group"] == g]
@@ -87,7 +87,7 @@ def claims_page(ctx: Context, registered: set[str], pages: set[str]) -> dict:
                 more.append(d)
         blocks.append(table(ctx, pd.DataFrame(cells), f"Claims of {g.lower()}",
                             label=f"tab-claims-{slug(g)}",
-                            source="results/claims/claims_results.csv",
+                            source="results/claims/verdicts.csv",
                             widths=[1, 3, 1.1, *[2] * len(models)]))
         blocks += more
     return page("claims", "Claims ledger", blocks)

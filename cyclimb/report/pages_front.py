@@ -300,7 +300,7 @@ def summary_page(ctx: Context) -> dict:
             ref("claims", "Every claim, by section.")))
         counts = vd.counts(claims, models).rename(columns=str.capitalize)
         blocks.append(table(ctx, counts, "Claims per verdict", label="tab-claim-counts",
-                            source="results/claims/claims_results.csv",
+                            source="results/claims/verdicts.csv",
                             widths=[2, *[1] * len(models), 1]))
     names = config_source_names(ctx.config_files)
     blocks.append(para(
