@@ -29,6 +29,7 @@ with f', f'' the analytic derivatives of the periodic interpolant.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -116,24 +117,24 @@ class PeriodicSignal:
         return np.real(terms.sum(axis=-1))[inverse].reshape(theta.shape)
 
 
-#: exp(i m theta) per (number of terms, angles), shared by every signal with that many
-#: Fourier terms: a load scaled to a power is a new signal with the same angles.
-_PHASES: dict = {}
+#: How many exp(i m theta) tables (number of terms, angles) are kept: every signal with as
+#: many Fourier terms shares them (a load scaled to a power is a new signal with the same
+#: angles).
 PHASES_SIZE = 16
 
 
 def _phases(n_terms: int, theta: np.ndarray) -> np.ndarray:
-    """``exp(1j * m * theta[:, None])`` for m = 0 .. n_terms - 1 (kept for the last
-    `PHASES_SIZE` (n_terms, angles); read-only)."""
-    key = (n_terms, theta.shape, theta.tobytes())
-    found = _PHASES.get(key)
-    if found is None:
-        if len(_PHASES) >= PHASES_SIZE:
-            _PHASES.pop(next(iter(_PHASES)))
-        m = np.arange(n_terms)
-        found = _PHASES[key] = np.exp(1j * m * theta[:, None])
-        found.flags.writeable = False
-    return found
+    """``exp(1j * m * theta[:, None])`` for m = 0 .. n_terms - 1 (1-D ``theta`` [rad]; the
+    last `PHASES_SIZE` tables are kept, read-only)."""
+    return _phase_table(n_terms, np.ascontiguousarray(theta, dtype=float).tobytes())
+
+
+@functools.lru_cache(maxsize=PHASES_SIZE)
+def _phase_table(n_terms: int, theta_bytes: bytes) -> np.ndarray:
+    theta = np.frombuffer(theta_bytes, dtype=float)
+    table = np.exp(1j * np.arange(n_terms) * theta[:, None])
+    table.flags.writeable = False
+    return table
 
 
 def periodic_signal(crank_angle_deg, values, *, method="fourier") -> PeriodicSignal:

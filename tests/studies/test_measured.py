@@ -159,11 +159,10 @@ def test_spline_without_a_node_at_zero_is_periodic():
     np.testing.assert_allclose(s(th, 2), -np.sin(th), atol=1e-3)
 
 
-def test_fourier_phases_are_shared_and_the_values_unchanged(monkeypatch):
+def test_fourier_phases_are_shared_and_the_values_unchanged():
     """Signals with as many terms share exp(i m theta); a scaled copy evaluates to the direct
     sum bit for bit, before and after the shared table is full, and the table is read-only."""
-    monkeypatch.setattr(me, "PHASES_SIZE", 2)
-    monkeypatch.setattr(me, "_PHASES", {})
+    me._phase_table.cache_clear()
     _, _, s = _signal("fourier")
     n = s.values.size
     c = np.fft.rfft(2.5 * s.values) / n
@@ -173,13 +172,14 @@ def test_fourier_phases_are_shared_and_the_values_unchanged(monkeypatch):
     if n % 2 == 0:
         w[-1] = 1.0
     scaled = me.PeriodicSignal(theta=s.theta, values=2.5 * s.values)
-    for k in range(4):  # more angle sets than the table keeps
+    for k in range(me.PHASES_SIZE + 2):  # more angle sets than the tables kept
         th = np.linspace(0.0, 2 * np.pi, 30 + k, endpoint=False)
         for nu in (0, 1, 2):
             direct = np.real(((w * c * (1j * m) ** nu) * np.exp(1j * m * th[:, None])).sum(-1))
             assert scaled(th, nu).tobytes() == direct.tobytes()
             s(th, nu)  # the unscaled signal uses the same table entry
-    assert len(me._PHASES) <= 2
-    table = next(iter(me._PHASES.values()))
+    assert me._phase_table.cache_info().currsize == me.PHASES_SIZE
+    table = me._phases(c.size, th)
+    assert table is me._phases(c.size, th.copy())  # shared, not recomputed
     with pytest.raises(ValueError):
         table[0, 0] = 0.0
